@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.25)
+project(glass VERSION 0.1.0 DESCRIPTION "A see-through software rasterizer" LANGUAGES CXX)
+
+option(GLASS_WERROR "Treat warnings as errors (CI turns this on)" OFF)
+option(GLASS_BUILD_TESTS "Build the tests" ON)
+option(GLASS_BUILD_EXAMPLES "Build the examples" ON)
+option(GLASS_BUILD_BENCHMARKS "Build the benchmarks" ON)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Dependencies: Debian packages only (scripts/setup.sh installs them).
+find_package(glm REQUIRED)
+find_package(PkgConfig REQUIRED)
+# Through pkg-config: Debian's OpenImageIO CMake config names /usr/include/opencv4.
+pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO)
+
+# Determinism: no -ffast-math anywhere; no fused multiply-add contraction, so Debug and
+# Release (and any optimisation level) compute the same floats and the same image.
+add_library(glass_flags INTERFACE)
+target_compile_options(glass_flags INTERFACE -ffp-contract=off -fno-fast-math -Wall -Wextra
+                       $<$<BOOL:${GLASS_WERROR}>:-Werror>)
+
+add_library(glass
+  rasterizer/geometry/shapes.cpp
+  rasterizer/pipeline/render_target.cpp
+  rasterizer/pipeline/stats.cpp
+  rasterizer/texture/image.cpp
+  rasterizer/texture/sampler.cpp
+  rasterizer/texture/texture.cpp
+)
+add_library(glass::glass ALIAS glass)
+target_include_directories(glass PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/rasterizer)
+# The depth convention, decided once for everything that links Glass (see math.hpp).
+target_compile_definitions(glass PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE)
+target_link_libraries(glass PUBLIC glm::glm PkgConfig::OpenImageIO PRIVATE glass_flags)
+target_compile_options(glass INTERFACE -ffp-contract=off)
+
+if(GLASS_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(GLASS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(GLASS_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,16 @@
+# One lesson per folder. Each example writes its images into the folder given as its
+# first argument (default: out/ in the working directory).
+function(glass_example name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE glass::glass glass_flags)
+  target_compile_definitions(${name} PRIVATE GLASS_IMAGES_DIR="${PROJECT_SOURCE_DIR}/images")
+endfunction()
+
+glass_example(hello_texture 01_hello_texture/main.cpp)
+
+# The default showcase: every example, images into <source>/out/.
+add_custom_target(showcase
+  COMMAND hello_texture ${PROJECT_SOURCE_DIR}/out
+  DEPENDS hello_texture
+  COMMENT "Rendering the showcase into ${PROJECT_SOURCE_DIR}/out"
+  VERBATIM)

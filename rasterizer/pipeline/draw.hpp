@@ -1,0 +1,127 @@
+// draw<Shader>(): the whole pipeline, one stage a call, in the order of DESIGN.md's diagram.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <type_traits>
+
+#include "../error.hpp"
+#include "../geometry/mesh.hpp"
+#include "assemble.hpp"
+#include "clip.hpp"
+#include "depth.hpp"
+#include "interpolate.hpp"
+#include "options.hpp"
+#include "rasterize_halfspace.hpp"
+#include "render_target.hpp"
+#include "setup.hpp"
+#include "shader.hpp"
+#include "stats.hpp"
+#include "vertex_stage.hpp"
+
+namespace glass {
+
+// The viewport (where NDC lands) and the pixels a draw may write (viewport ∩ scissor ∩ target).
+inline Rect draw_viewport(const RenderTarget& target, const DrawOptions& options) {
+  const Rect vp = options.viewport.value_or(target.rect());
+  if (vp.width() < 1 || vp.height() < 1 || vp.width() > kMaxViewportSize || vp.height() > kMaxViewportSize ||
+      std::abs(vp.x0) > kMaxViewportSize || std::abs(vp.y0) > kMaxViewportSize)
+    throw Error("draw: viewport [" + std::to_string(vp.x0) + ", " + std::to_string(vp.x1) + ") x [" +
+                std::to_string(vp.y0) + ", " + std::to_string(vp.y1) + ") is out of range");
+  return vp;
+}
+
+inline Rect draw_pixels(const RenderTarget& target, const Rect& viewport, const DrawOptions& options) {
+  Rect r = intersect(target.rect(), viewport);
+  if (options.scissor) r = intersect(r, *options.scissor);
+  return r;
+}
+
+// Depth test, fragment shader, write: one covered pixel. The depth test runs first; the
+// depth is written only for fragments the shader keeps, so testing early gives exactly
+// GL's late-test result (a Glass shader cannot write depth).
+template <class Shader>
+void process_fragment(RenderTarget& target, const Shader& shader, const Triangle<varying_count<varyings_of<Shader>>>& t,
+                      int x, int y, const EdgeValues& e, const DrawOptions& options, bool depth_test, DrawStats& stats) {
+  ++stats.fragments_generated;
+  const vec3 lambda = screen_barycentrics(t, e);
+  const float depth = interpolate_depth(t, lambda);
+  if (depth_test && !depth_passes(options.depth_compare, depth, target.depth(x, y))) return;
+  ++stats.fragments_depth_passed;
+  const Fragment<varyings_of<Shader>> fragment = make_fragment<varyings_of<Shader>>(t, x, y, depth, lambda, options.interpolation);
+  ++stats.fragments_shaded;
+  const std::optional<vec4> color = shader.fragment(fragment);
+  if (!color) {
+    ++stats.fragments_discarded;
+    return;
+  }
+  target.color(x, y) = *color;
+  if (depth_test && options.depth_write) target.depth(x, y) = depth;
+}
+
+template <class Shader, class Vertex>
+DrawStats draw(RenderTarget& target, std::span<const Vertex> vertices, std::span<const std::uint32_t> indices,
+               const Shader& shader, const DrawOptions& options = {}) {
+  using V = varyings_of<Shader>;
+  constexpr int N = varying_count<V>;
+  static_assert(check_varyings<V>());
+  static_assert(std::is_same_v<decltype(shader.vertex(vertices[0])), VertexOut<V>>,
+                "the shader's vertex(const Vertex&) must return glass::VertexOut<Varyings>");
+  static_assert(std::is_same_v<decltype(shader.fragment(std::declval<const Fragment<V>&>())), std::optional<vec4>>,
+                "the shader's fragment(const glass::Fragment<Varyings>&) must return std::optional<glm::vec4>");
+
+  check_indices(indices, vertices.size());
+  const Rect viewport = draw_viewport(target, options);
+  const Rect pixels = draw_pixels(target, viewport, options);
+  const ClipPlanes planes = make_clip_planes(guard_band(viewport.width()), guard_band(viewport.height()));
+  const bool depth_test = options.depth_test && target.has_depth();
+  DrawStats stats;
+
+  const auto shaded = run_vertex_stage(vertices, shader);  // vertex stage
+  stats.vertices_shaded = shaded.size();
+
+  for (std::size_t i = 0; i < indices.size() / 3; ++i) {
+    const auto corners = assemble_triangle(shaded, indices, i);  // primitive assembly
+    ++stats.triangles_in;
+    if (!is_finite(corners[0].position) || !is_finite(corners[1].position) || !is_finite(corners[2].position)) {
+      ++stats.triangles_nonfinite;
+      continue;
+    }
+    ClipPolygon<N> polygon;  // clip
+    const ClipResult clipped = clip_triangle(corners[0], corners[1], corners[2], planes, polygon);
+    if (clipped == ClipResult::outside) {
+      ++stats.triangles_outside;
+      continue;
+    }
+    if (clipped == ClipResult::clipped) ++stats.triangles_clipped;
+
+    for (int k = 1; k + 1 < polygon.count; ++k) {  // the clipped polygon as a fan
+      Triangle<N> t;                               // setup
+      const SetupResult setup = setup_triangle(polygon.vertices[0], polygon.vertices[std::size_t(k)],
+                                               polygon.vertices[std::size_t(k) + 1], corners[0].varyings, viewport,
+                                               options.cull, t);
+      if (setup == SetupResult::culled) ++stats.triangles_culled;
+      if (setup == SetupResult::zero_area) ++stats.triangles_zero_area;
+      if (setup != SetupResult::ok) continue;
+      ++stats.triangles_rasterized;
+      rasterize_halfspace(t, pixels, [&](int x, int y, const EdgeValues& e) {  // rasterize, then per fragment:
+        process_fragment(target, shader, t, x, y, e, options, depth_test, stats);  // interpolate, shade, test, write
+      });
+    }
+  }
+  return stats;
+}
+
+template <class Shader, class Vertex>
+DrawStats draw(RenderTarget& target, const std::vector<Vertex>& vertices, const std::vector<std::uint32_t>& indices,
+               const Shader& shader, const DrawOptions& options = {}) {
+  return draw(target, std::span<const Vertex>(vertices), std::span<const std::uint32_t>(indices), shader, options);
+}
+
+template <class Shader>
+DrawStats draw(RenderTarget& target, const Mesh& mesh, const Shader& shader, const DrawOptions& options = {}) {
+  return draw(target, std::span<const MeshVertex>(mesh.vertices), std::span<const std::uint32_t>(mesh.indices), shader,
+              options);
+}
+
+}  // namespace glass

@@ -1,0 +1,66 @@
+// Interpolation: from a pixel's edge values to its depth and varyings.
+//
+// Screen-space barycentrics λ_i = E_i / (2·area) are exact ratios of integers.
+// Depth (z/w) is affine in screen space, so it is interpolated with λ directly.
+// A perspective-correct varying a is affine in screen space only after dividing by w:
+//   a = Σ λ_i a_i q_i / Σ λ_i q_i,  q_i = 1/w_i
+// (Heckbert and Moreton, "Interpolation for polygon texture mapping and shading", 1991),
+// i.e. a = Σ μ_i a_i with the perspective-corrected barycentrics μ_i = λ_i q_i / Σ λ_j q_j.
+#pragma once
+
+#include <algorithm>
+
+#include "options.hpp"
+#include "rasterize_halfspace.hpp"
+#include "setup.hpp"
+
+namespace glass {
+
+template <int N>
+vec3 screen_barycentrics(const Triangle<N>& t, const EdgeValues& e) {
+  return vec3(float(e[0]), float(e[1]), float(e[2])) * t.inv_area2;
+}
+
+template <int N>
+float interpolate_depth(const Triangle<N>& t, const vec3& lambda) {
+  return std::clamp(lambda[0] * t.z[0] + lambda[1] * t.z[1] + lambda[2] * t.z[2], 0.0f, 1.0f);
+}
+
+// The weights the varyings are blended with (unused for flat interpolation).
+template <int N>
+vec3 varying_weights(const Triangle<N>& t, const vec3& lambda, Interpolation mode) {
+  if (mode != Interpolation::perspective) return lambda;
+  const vec3 r(lambda[0] * t.q[0], lambda[1] * t.q[1], lambda[2] * t.q[2]);
+  return r * (1.0f / (r[0] + r[1] + r[2]));
+}
+
+template <int N>
+Floats<N> interpolate_varyings(const Triangle<N>& t, const vec3& mu, Interpolation mode) {
+  if (mode == Interpolation::flat) return t.provoking;
+  Floats<N> out;
+  for (int k = 0; k < N; ++k) out[k] = mu[0] * t.varyings[0][k] + mu[1] * t.varyings[1][k] + mu[2] * t.varyings[2][k];
+  return out;
+}
+
+// The exact derivative of each interpolated varying along window x (axis 0) or y
+// (axis 1, downwards: the next row), per pixel. With g_i = dλ_i/dx (constant over the
+// triangle) and D = Σ λ_j q_j, the quotient rule gives
+//   dμ_i/dx = q_i g_i / D − μ_i (Σ g_j q_j) / D.
+template <int N>
+Floats<N> varying_derivatives(const Triangle<N>& t, const vec3& lambda, const vec3& mu, Interpolation mode, int axis) {
+  Floats<N> out{};
+  if (mode == Interpolation::flat) return out;
+  vec3 g;
+  for (int i = 0; i < 3; ++i)
+    g[i] = float(double(axis == 0 ? t.edges[i].a : t.edges[i].b) * double(kSubpixelScale) / double(t.area2));
+  vec3 dmu = g;
+  if (mode == Interpolation::perspective) {
+    const float d = lambda[0] * t.q[0] + lambda[1] * t.q[1] + lambda[2] * t.q[2];
+    const float dd = g[0] * t.q[0] + g[1] * t.q[1] + g[2] * t.q[2];
+    for (int i = 0; i < 3; ++i) dmu[i] = (t.q[i] * g[i] - mu[i] * dd) / d;
+  }
+  for (int k = 0; k < N; ++k) out[k] = dmu[0] * t.varyings[0][k] + dmu[1] * t.varyings[1][k] + dmu[2] * t.varyings[2][k];
+  return out;
+}
+
+}  // namespace glass

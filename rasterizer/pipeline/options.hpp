@@ -1,0 +1,34 @@
+// Per-draw state, as an aggregate with defaults: DrawOptions{.cull = Cull::back}.
+#pragma once
+
+#include <optional>
+
+#include "rect.hpp"
+
+namespace glass {
+
+// Which triangles setup throws away. Front faces are counter-clockwise in normalised
+// device coordinates (GL's default), so as seen on screen. GL's default is no culling.
+enum class Cull { none, back, front };
+
+// The depth comparison, fragment depth against the stored depth (GL's glDepthFunc).
+enum class CompareOp { never, less, less_equal, equal, greater, greater_equal, not_equal, always };
+
+// How varyings vary across a triangle (GLSL's interpolation qualifiers, for the whole draw).
+enum class Interpolation {
+  perspective,    // GLSL's default "smooth": linear in eye space, as a surface attribute is
+  noperspective,  // linear in screen space (affine texture mapping: wrong under perspective)
+  flat,           // constant: the provoking vertex's values (the triangle's first vertex)
+};
+
+struct DrawOptions {
+  Cull cull = Cull::none;
+  bool depth_test = true;  // ignored (as in GL) when the target has no depth buffer
+  CompareOp depth_compare = CompareOp::less;
+  bool depth_write = true;
+  Interpolation interpolation = Interpolation::perspective;
+  std::optional<Rect> viewport = std::nullopt;  // where NDC [-1,1]² lands, in pixels; default: the whole target
+  std::optional<Rect> scissor = std::nullopt;   // pixels outside are never written; default: no scissor
+};
+
+}  // namespace glass

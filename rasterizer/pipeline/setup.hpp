@@ -1,0 +1,116 @@
+// Triangle setup: perspective divide, viewport transform, snap to the sub-pixel grid,
+// face culling, zero-area rejection, and the edge equations the rasterizer steps.
+//
+// Window coordinates: x to the right, y down (row 0 is the top row), in pixels; pixel
+// (x, y) covers [x, x+1) × [y, y+1) and is sampled at its centre (x+0.5, y+0.5).
+// Vertices snap to 1/256 pixel (8 fractional bits, as D3D11 and Vulkan implementations
+// do), so coverage is decided by exact integer arithmetic: no two triangles sharing an
+// edge can disagree about a pixel on it.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <type_traits>
+
+#include "clip.hpp"
+#include "options.hpp"
+#include "rect.hpp"
+
+namespace glass {
+
+inline constexpr int kSubpixelBits = 8;
+inline constexpr std::int64_t kSubpixelScale = std::int64_t{1} << kSubpixelBits;
+
+// Window coordinates stay within ±kGuardBandPixels: with 8 fractional bits a snapped
+// coordinate needs 28 bits, an edge function value at most 58, well inside int64.
+inline constexpr double kGuardBandPixels = double(1 << 19);
+inline constexpr int kMaxViewportSize = 16384;
+
+// The guard band as a multiple of w in clip space (|x| <= g w), so that every point
+// inside it lands within ±kGuardBandPixels of the window origin for any viewport Glass
+// accepts (size <= kMaxViewportSize, origin within ±kMaxViewportSize).
+inline float guard_band(int viewport_size) {
+  return float(kGuardBandPixels / 2 / double(viewport_size));
+}
+
+// E(p) = a·p.x + b·p.y + c, in 1/256 pixel units: positive inside, zero on the edge.
+struct EdgeEquation {
+  std::int64_t a = 0, b = 0, c = 0;
+  std::int64_t min_inside = 0;  // top-left rule: E >= 0 covers on a top or left edge, E >= 1 elsewhere
+  std::int64_t at(std::int64_t x, std::int64_t y) const { return a * x + b * y + c; }
+};
+
+template <int N>
+struct Triangle {
+  std::array<std::array<std::int64_t, 2>, 3> window;  // snapped, in 1/256 pixel
+  std::array<EdgeEquation, 3> edges;                  // edge i is opposite vertex i
+  std::int64_t area2 = 0;                             // twice the area, in 1/256² pixel; > 0
+  float inv_area2 = 0;
+  std::array<float, 3> z{};  // window depth z/w, in [0, 1]
+  std::array<float, 3> q{};  // 1/w, for perspective-correct interpolation
+  std::array<Floats<N>, 3> varyings{};
+  Floats<N> provoking{};  // the first vertex of the original triangle, for flat interpolation
+  bool front_facing = true;
+  Rect bounds;  // pixels whose centres the snapped triangle's bounding box contains
+};
+
+enum class SetupResult { ok, culled, zero_area };
+
+inline std::int64_t floor_div(std::int64_t a, std::int64_t b) { return a / b - ((a % b != 0) && ((a < 0) != (b < 0))); }
+
+// Top-left rule (D3D's): with the vertices ordered so the area is positive (clockwise
+// on screen, as y points down), a top edge runs exactly horizontally to the right and
+// a left edge runs up the screen.
+inline bool is_top_left(std::int64_t dx, std::int64_t dy) { return (dy == 0 && dx > 0) || dy < 0; }
+
+inline EdgeEquation make_edge(const std::array<std::int64_t, 2>& from, const std::array<std::int64_t, 2>& to) {
+  const std::int64_t dx = to[0] - from[0], dy = to[1] - from[1];
+  // E(p) = dx·(p.y − from.y) − dy·(p.x − from.x)
+  EdgeEquation e{-dy, dx, dy * from[0] - dx * from[1], is_top_left(dx, dy) ? 0 : 1};
+  return e;
+}
+
+// Sets up the triangle (a, b, c), already clipped, with `provoking` the original
+// triangle's first vertex. The winding is the one the vertex stage produced.
+template <int N>
+SetupResult setup_triangle(const ClipVertex<N>& a, const ClipVertex<N>& b, const ClipVertex<N>& c,
+                           const std::type_identity_t<Floats<N>>& provoking, const Rect& viewport, Cull cull, Triangle<N>& t) {
+  const ClipVertex<N>* v[3] = {&a, &b, &c};
+  for (int i = 0; i < 3; ++i) {
+    const vec4& p = v[i]->position;
+    // The divide and the viewport transform in double: the snapped position is the
+    // correctly rounded one, and the same in every build.
+    const double inv_w = 1.0 / double(p.w);
+    const double x = viewport.x0 + (double(p.x) * inv_w + 1.0) * 0.5 * viewport.width();
+    const double y = viewport.y0 + (1.0 - double(p.y) * inv_w) * 0.5 * viewport.height();
+    t.window[i] = {std::int64_t(std::nearbyint(x * kSubpixelScale)), std::int64_t(std::nearbyint(y * kSubpixelScale))};
+    t.z[i] = float(std::clamp(double(p.z) * inv_w, 0.0, 1.0));
+    t.q[i] = float(inv_w);
+    t.varyings[i] = v[i]->varyings;
+  }
+  t.provoking = provoking;
+  const auto& w = t.window;
+  t.area2 = (w[1][0] - w[0][0]) * (w[2][1] - w[0][1]) - (w[2][0] - w[0][0]) * (w[1][1] - w[0][1]);
+  if (t.area2 == 0) return SetupResult::zero_area;
+  // Counter-clockwise in NDC (y up) is clockwise on screen (y down): negative area here.
+  t.front_facing = t.area2 < 0;
+  if ((cull == Cull::back && !t.front_facing) || (cull == Cull::front && t.front_facing)) return SetupResult::culled;
+  if (t.area2 < 0) {  // rasterize every triangle with positive area: swap b and c
+    std::swap(t.window[1], t.window[2]);
+    std::swap(t.z[1], t.z[2]);
+    std::swap(t.q[1], t.q[2]);
+    std::swap(t.varyings[1], t.varyings[2]);
+    t.area2 = -t.area2;
+  }
+  t.inv_area2 = float(1.0 / double(t.area2));
+  for (int i = 0; i < 3; ++i) t.edges[i] = make_edge(t.window[(i + 1) % 3], t.window[(i + 2) % 3]);
+  // Pixel x is a candidate when its centre, x·256 + 128, lies in [min, max].
+  const auto lo = [](std::int64_t m) { return int(floor_div(m - kSubpixelScale / 2 + kSubpixelScale - 1, kSubpixelScale)); };
+  const auto hi = [](std::int64_t m) { return int(floor_div(m - kSubpixelScale / 2, kSubpixelScale)) + 1; };
+  t.bounds = {lo(std::min({w[0][0], w[1][0], w[2][0]})), lo(std::min({w[0][1], w[1][1], w[2][1]})),
+              hi(std::max({w[0][0], w[1][0], w[2][0]})), hi(std::max({w[0][1], w[1][1], w[2][1]}))};
+  return SetupResult::ok;
+}
+
+}  // namespace glass

@@ -1,0 +1,138 @@
+#include "image.hpp"
+
+#include <OpenImageIO/imageio.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <system_error>
+
+#include "../error.hpp"
+
+namespace glass {
+
+Image::Image(int w, int h, vec4 fill) : width(w), height(h) {
+  if (w <= 0 || h <= 0 || w > kMaxImageSize || h > kMaxImageSize)
+    throw Error("image size " + std::to_string(w) + "x" + std::to_string(h) + " is out of range (1 to " +
+                std::to_string(kMaxImageSize) + " per side)");
+  pixels.assign(std::size_t(w) * std::size_t(h), fill);
+}
+
+float srgb_to_linear(float c) {
+  return c <= 0.04045f ? c / 12.92f : float(std::pow((double(c) + 0.055) / 1.055, 2.4));
+}
+
+float linear_to_srgb(float c) {
+  return c <= 0.0031308f ? c * 12.92f : float(1.055 * std::pow(double(c), 1.0 / 2.4) - 0.055);
+}
+
+std::uint8_t encode_unorm8(float v) {
+  if (!(v > 0)) return 0;  // also NaN
+  if (v >= 1) return 255;
+  return std::uint8_t(std::lround(v * 255.0f));
+}
+
+std::uint8_t encode_srgb8(float linear) {
+  if (!(linear > 0)) return 0;
+  return encode_unorm8(linear_to_srgb(std::min(linear, 1.0f)));
+}
+
+namespace {
+
+std::string quoted(const std::filesystem::path& p) {
+  std::string s(1, '\'');  // built step by step: g++ 12 warns falsely (-Wrestrict) on "'" + s + "'"
+  s += p.string();
+  s += '\'';
+  return s;
+}
+
+bool is_srgb_file(const OIIO::ImageSpec& spec) {
+  const std::string space = spec.get_string_attribute("oiio:ColorSpace");
+  if (!space.empty()) return OIIO::Strutil::iequals(space, "sRGB");
+  return spec.format.basetype == OIIO::TypeDesc::UINT8 || spec.format.basetype == OIIO::TypeDesc::UINT16;
+}
+
+}  // namespace
+
+Image load_image(const std::filesystem::path& path, ColorRole role) {
+  auto in = OIIO::ImageInput::open(path.string());
+  if (!in) throw Error("cannot read image " + quoted(path) + ": " + OIIO::geterror());
+  const OIIO::ImageSpec& spec = in->spec();
+  if (spec.width <= 0 || spec.height <= 0 || spec.width > kMaxImageSize || spec.height > kMaxImageSize)
+    throw Error("image " + quoted(path) + " is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                ": out of range (1 to " + std::to_string(kMaxImageSize) + " per side)");
+  const int channels = spec.nchannels;
+  if (channels < 1) throw Error("image " + quoted(path) + " has no channels");
+  std::vector<float> raw(std::size_t(spec.width) * std::size_t(spec.height) * std::size_t(channels));
+  if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, raw.data()))
+    throw Error("cannot read image " + quoted(path) + ": " + in->geterror());
+  const bool decode = role == ColorRole::color && is_srgb_file(spec);
+  const auto colour = [decode](float c) { return decode ? srgb_to_linear(c) : c; };
+
+  Image image(spec.width, spec.height);
+  for (std::size_t i = 0; i < image.pixels.size(); ++i) {
+    const float* p = &raw[i * std::size_t(channels)];
+    vec4& out = image.pixels[i];
+    if (channels <= 2)
+      out = vec4(colour(p[0]), colour(p[0]), colour(p[0]), channels == 2 ? p[1] : 1.0f);
+    else
+      out = vec4(colour(p[0]), colour(p[1]), colour(p[2]), channels >= 4 ? p[3] : 1.0f);
+  }
+  return image;
+}
+
+void save_image(const std::filesystem::path& path, const Image& image) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  bool eight_bit;
+  if (ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".tga" || ext == ".bmp")
+    eight_bit = true;
+  else if (ext == ".exr" || ext == ".tif" || ext == ".tiff")
+    eight_bit = false;
+  else
+    throw Error("cannot save image " + quoted(path) + ": unknown extension '" + ext +
+                "' (use .png, .jpg, .tga, .bmp for 8-bit sRGB, .exr, .tif for linear float)");
+
+  const std::size_t n = image.pixels.size();
+  std::vector<std::uint8_t> bytes;
+  if (eight_bit) {
+    bytes.resize(n * 4);
+    for (std::size_t i = 0; i < n; ++i) {
+      const vec4& c = image.pixels[i];
+      bytes[4 * i + 0] = encode_srgb8(c.r), bytes[4 * i + 1] = encode_srgb8(c.g), bytes[4 * i + 2] = encode_srgb8(c.b);
+      bytes[4 * i + 3] = encode_unorm8(c.a);
+    }
+  }
+  OIIO::ImageSpec spec(image.width, image.height, 4, eight_bit ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
+  spec.attribute("oiio:ColorSpace", eight_bit ? "sRGB" : "Linear");
+
+  // The temporary keeps the extension, which tells OpenImageIO the format.
+  std::filesystem::path tmp = path;
+  std::string tmp_name(1, '.');
+  tmp_name += path.stem().string();
+  tmp_name += ".tmp";
+  tmp_name += std::to_string(::getpid());
+  tmp_name += path.extension().string();
+  tmp.replace_filename(tmp_name);
+  const auto fail = [&](const std::string& why) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);
+    throw Error("cannot save image " + quoted(path) + ": " + why);
+  };
+  {
+    auto out = OIIO::ImageOutput::create(tmp.string());
+    if (!out) fail(OIIO::geterror());
+    if (!out->open(tmp.string(), spec)) fail(out->geterror());
+    const bool wrote = eight_bit ? out->write_image(OIIO::TypeDesc::UINT8, bytes.data())
+                                 : out->write_image(OIIO::TypeDesc::FLOAT, image.pixels.data());
+    if (!wrote) fail(out->geterror());
+    if (!out->close()) fail(out->geterror());
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) fail(ec.message());
+}
+
+}  // namespace glass

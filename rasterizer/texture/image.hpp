@@ -1,0 +1,51 @@
+// Images in and out through OpenImageIO, and the colour-space conversions at the door.
+//
+// Inside Glass every colour is a linear float. sRGB appears only here: decoded when a
+// colour image is loaded, encoded when an image is saved to an 8-bit format.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <vector>
+
+#include "../math.hpp"
+
+namespace glass {
+
+// A colour image holds colours, stored sRGB-encoded in 8- and 16-bit files, and is
+// decoded to linear on load. A data image (normal map, height map, mask) holds numbers
+// and is never decoded, whatever its file says.
+enum class ColorRole { color, data };
+
+// Linear RGBA floats, rows top to bottom as in the file (row 0 is the top row).
+struct Image {
+  int width = 0, height = 0;
+  std::vector<vec4> pixels;
+
+  Image() = default;
+  Image(int width, int height, vec4 fill = vec4(0, 0, 0, 1));
+  vec4& at(int x, int y) { return pixels[std::size_t(y) * std::size_t(width) + std::size_t(x)]; }
+  const vec4& at(int x, int y) const { return pixels[std::size_t(y) * std::size_t(width) + std::size_t(x)]; }
+};
+
+inline constexpr int kMaxImageSize = 32768;  // per side; larger sizes are refused, not allocated
+
+// The sRGB transfer functions (IEC 61966-2-1), exactly, per channel.
+float srgb_to_linear(float c);
+float linear_to_srgb(float c);
+std::uint8_t encode_srgb8(float linear);  // clamp to [0, 1], encode, round to nearest; NaN → 0
+std::uint8_t encode_unorm8(float value);  // clamp to [0, 1], round to nearest; NaN → 0 (alpha)
+
+// Loads an image with 1 to 4 channels (grey, grey+alpha, RGB, RGBA) of 8, 16 or 32 bits.
+// Colour images stored as sRGB (as OpenImageIO reports them; 8- and 16-bit files that
+// say nothing are taken as sRGB) are decoded to linear. Alpha is never decoded.
+// Throws glass::Error naming the file when it cannot be read.
+Image load_image(const std::filesystem::path& path, ColorRole role = ColorRole::color);
+
+// Saves by extension: .png, .jpg, .jpeg, .tga, .bmp as 8-bit sRGB-encoded RGBA (alpha
+// stored linear); .exr, .tif, .tiff as 32-bit linear float RGBA. Writes a
+// temporary file beside the target and renames it into place, so a failed save leaves
+// no half-written file. Throws glass::Error naming the file.
+void save_image(const std::filesystem::path& path, const Image& image);
+
+}  // namespace glass

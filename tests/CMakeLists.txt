@@ -1,0 +1,21 @@
+# One test file per stage, mirroring rasterizer/. Golden images live in images/golden/;
+# a failing comparison writes its render and a diff image into the build's test_output/.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+function(glass_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE glass::glass glass_flags GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/examples ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE GLASS_IMAGES_DIR="${PROJECT_SOURCE_DIR}/images"
+                                             GLASS_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/test_output")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+foreach(test IN ITEMS
+    varyings_test clip_test setup_test rasterize_halfspace_test interpolate_test depth_test stats_test draw_test
+    render_target_test image_test sampler_test hello_texture_test)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${test}.cpp)
+    glass_test(${test})
+  endif()
+endforeach()
