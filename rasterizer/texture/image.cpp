@@ -57,7 +57,11 @@ bool is_srgb_file(const OIIO::ImageSpec& spec) {
 }  // namespace
 
 Image load_image(const std::filesystem::path& path, ColorRole role) {
-  auto in = OIIO::ImageInput::open(path.string());
+  // Alpha stays as stored (straight, as PNG keeps it): OpenImageIO would otherwise
+  // premultiply on read, in the file's encoded colour space.
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  auto in = OIIO::ImageInput::open(path.string(), &config);
   if (!in) throw Error("cannot read image " + quoted(path) + ": " + OIIO::geterror());
   const OIIO::ImageSpec& spec = in->spec();
   if (spec.width <= 0 || spec.height <= 0 || spec.width > kMaxImageSize || spec.height > kMaxImageSize)
@@ -107,6 +111,7 @@ void save_image(const std::filesystem::path& path, const Image& image) {
   }
   OIIO::ImageSpec spec(image.width, image.height, 4, eight_bit ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
   spec.attribute("oiio:ColorSpace", eight_bit ? "sRGB" : "Linear");
+  spec.attribute("oiio:UnassociatedAlpha", 1);  // the pixels are straight alpha: store them as they are
 
   // The temporary keeps the extension, which tells OpenImageIO the format.
   std::filesystem::path tmp = path;
