@@ -26,16 +26,22 @@ struct HelloTextureShader {
   }
 };
 
-inline glass::RenderTarget render(const glass::Texture& texture, int width = 640, int height = 480,
-                                  glass::DrawStats* stats = nullptr) {
-  const glm::mat4 projection = glm::perspective(glm::radians(45.0f), float(width) / float(height), 0.1f, 100.0f);
+// Clears `target` and draws the cube into it.
+inline glass::DrawStats draw_scene(glass::RenderTarget& target, const glass::Texture& texture) {
+  const float aspect = float(target.width()) / float(target.height());
+  const glm::mat4 projection = glm::perspective(glm::radians(45.0f), aspect, 0.1f, 100.0f);
   const glm::mat4 view = glm::lookAt(glm::vec3(2.6f, 2.0f, 3.4f), glm::vec3(0.0f), glm::vec3(0, 1, 0));
   const glm::mat4 model = glm::rotate(glm::mat4(1.0f), glm::radians(-10.0f), glm::vec3(0, 1, 0));
 
-  glass::RenderTarget target(width, height);
   target.clear(glm::vec4(0.02f, 0.02f, 0.03f, 1.0f));
   const HelloTextureShader shader{projection * view * model, {&texture, {}}};
-  const glass::DrawStats s = glass::draw(target, glass::make_cube(), shader, {.cull = glass::Cull::back});
+  return glass::draw(target, glass::make_cube(), shader, {.cull = glass::Cull::back});
+}
+
+inline glass::RenderTarget render(const glass::Texture& texture, int width = 640, int height = 480,
+                                  glass::DrawStats* stats = nullptr) {
+  glass::RenderTarget target(width, height);
+  const glass::DrawStats s = draw_scene(target, texture);
   if (stats) *stats = s;
   return target;
 }
