@@ -13,6 +13,7 @@
 // perspective-correct because clip space is before the divide.
 #pragma once
 
+#include <algorithm>
 #include <array>
 
 #include "varyings.hpp"
@@ -92,6 +93,23 @@ void clip_polygon_against(const ClipPlane& plane, const ClipPolygon<N>& in, Clip
   }
 }
 
+// Each cut point is rounded to float, so it can land a rounding error outside a plane
+// that was cut before it: a point cut at w = kMinW from w = 1 comes out with w = 0 (kMinW
+// is far below float's resolution at 1), and setup's divide by w then gives infinities and
+// overflows the fixed-point window coordinates. So the vertices of a cut polygon are moved
+// onto the closed volume, which changes a clip-space coordinate by no more than that
+// rounding error. It is a function of the vertex alone, so two triangles sharing an edge
+// still agree on its cut points bit for bit. planes[3] and planes[5] hold g_x and g_y
+// (see make_clip_planes).
+inline vec4 clamp_to_volume(const ClipPlanes& planes, vec4 p) {
+  const float gx = planes[3].normal.w, gy = planes[5].normal.w;
+  p.w = std::max(p.w, kMinW);
+  p.z = std::clamp(p.z, 0.0f, p.w);
+  p.x = std::clamp(p.x, -(gx * p.w), gx * p.w);
+  p.y = std::clamp(p.y, -(gy * p.w), gy * p.w);
+  return p;
+}
+
 // Clips triangle (a, b, c) to the planes. `out` receives the convex polygon that
 // remains (the triangle itself when it is inside), in the triangle's winding.
 template <int N>
@@ -112,7 +130,12 @@ ClipResult clip_triangle(const ClipVertex<N>& a, const ClipVertex<N>& b, const C
     out.count = scratch.count;
     for (int k = 0; k < scratch.count; ++k) out.vertices[k] = scratch.vertices[k];
   }
-  return out.count >= 3 ? ClipResult::clipped : (out.count = 0, ClipResult::outside);
+  if (out.count < 3) {
+    out.count = 0;
+    return ClipResult::outside;
+  }
+  for (int k = 0; k < out.count; ++k) out.vertices[k].position = clamp_to_volume(planes, out.vertices[k].position);
+  return ClipResult::clipped;
 }
 
 }  // namespace glass

@@ -1,0 +1,213 @@
+// Triangle setup (rasterizer/pipeline/setup.hpp): the viewport transform and the snap to
+// 1/256 pixel, the y flip, facing and culling, zero-area rejection, the edge equations,
+// the candidate-pixel bounds, and the small integer helpers they rest on.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <string>
+
+#include "glass.hpp"
+#include "pipeline/setup.hpp"
+
+namespace {
+
+using glass::Cull;
+using glass::Rect;
+using glass::SetupResult;
+using glass::Triangle;
+using glass::vec4;
+
+constexpr std::int64_t kScale = glass::kSubpixelScale;
+const Rect kViewport{0, 0, 64, 64};
+
+SetupResult setup(vec4 a, vec4 b, vec4 c, Triangle<0>& t, Cull cull = Cull::none, Rect viewport = kViewport) {
+  return glass::setup_triangle<0>({a, {}}, {b, {}}, {c, {}}, {}, viewport, cull, t);
+}
+
+// A counter-clockwise triangle in NDC (y up), and the same triangle clockwise.
+const vec4 kA{-0.5f, -0.5f, 0.5f, 1}, kB{0.5f, -0.5f, 0.5f, 1}, kC{0, 0.5f, 0.5f, 1};
+
+TEST(Setup, SnapsTheViewportCentreToAPixelCorner) {
+  Triangle<0> t;
+  ASSERT_EQ(setup({0, 0, 0.5f, 1}, {0.5f, 0, 0.5f, 1}, {0, 0.5f, 0.5f, 1}, t), SetupResult::ok);
+  // NDC (0, 0) is the centre of the 64×64 viewport: window (32, 32), in 1/256 pixel.
+  const std::array<std::int64_t, 2> centre{32 * kScale, 32 * kScale};
+  EXPECT_TRUE(std::find(t.window.begin(), t.window.end(), centre) != t.window.end());
+}
+
+TEST(Setup, MapsTheViewportCornersAndFlipsY) {
+  // NDC (-1, +1) is the top-left corner, window (0, 0); NDC (+1, -1) the bottom right, (64, 64).
+  Triangle<0> t;
+  ASSERT_EQ(setup({-1, 1, 0, 1}, {1, -1, 0, 1}, {-1, -1, 0, 1}, t), SetupResult::ok);
+  std::array<std::array<std::int64_t, 2>, 3> w = t.window;
+  std::sort(w.begin(), w.end());
+  EXPECT_EQ(w[0], (std::array<std::int64_t, 2>{0, 0}));
+  EXPECT_EQ(w[1], (std::array<std::int64_t, 2>{0, 64 * kScale}));
+  EXPECT_EQ(w[2], (std::array<std::int64_t, 2>{64 * kScale, 64 * kScale}));
+}
+
+TEST(Setup, ViewportOffsetAndDivideByW) {
+  // The viewport [10, 74) × [20, 84); clip (x, y, z, w) = (w/2, w/2, w/4, w) is NDC (0.5, 0.5),
+  // window (10 + 48, 20 + 16), depth 1/4, whatever w is.
+  Triangle<0> t;
+  ASSERT_EQ(setup({1, 1, 0.5f, 2}, {-2, 1, 1, 4}, {-1, -1, 1, 4}, t, Cull::none, {10, 20, 74, 84}), SetupResult::ok);
+  const std::array<std::int64_t, 2> expected{58 * kScale, 36 * kScale};
+  const auto it = std::find(t.window.begin(), t.window.end(), expected);
+  ASSERT_TRUE(it != t.window.end());
+  const std::size_t i = std::size_t(it - t.window.begin());
+  EXPECT_EQ(t.z[i], 0.25f);
+  EXPECT_EQ(t.q[i], 0.5f);
+}
+
+TEST(Setup, SnapsToTheNearestSubpixel) {
+  // Window x = 32 + 64·ndc/2 pixels. Offsets of 0.3 and 0.7 of a subpixel round down and up.
+  for (const double fraction : {0.3, 0.7}) {
+    SCOPED_TRACE("fraction " + std::to_string(fraction));
+    const double subpixels = 100 * kScale + 37 + fraction;  // window x·256
+    const float ndc_x = float(subpixels / kScale / 32.0 - 1.0);
+    Triangle<0> t;
+    ASSERT_EQ(setup({ndc_x, 0, 0, 1}, {0.9f, 0.9f, 0, 1}, {0.9f, -0.9f, 0, 1}, t), SetupResult::ok);
+    const std::int64_t expected = 100 * kScale + 37 + (fraction > 0.5 ? 1 : 0);
+    EXPECT_TRUE(t.window[0][0] == expected || t.window[1][0] == expected || t.window[2][0] == expected)
+        << t.window[0][0] << " " << t.window[1][0] << " " << t.window[2][0] << ", expected " << expected;
+  }
+}
+
+TEST(Setup, CounterClockwiseInNdcIsFrontFacing) {
+  Triangle<0> t;
+  ASSERT_EQ(setup(kA, kB, kC, t), SetupResult::ok);
+  EXPECT_TRUE(t.front_facing);
+  ASSERT_EQ(setup(kB, kC, kA, t), SetupResult::ok);  // the same winding, rotated
+  EXPECT_TRUE(t.front_facing);
+  ASSERT_EQ(setup(kA, kC, kB, t), SetupResult::ok);
+  EXPECT_FALSE(t.front_facing);
+}
+
+TEST(Setup, CullBackDropsClockwiseKeepsCounterClockwise) {
+  Triangle<0> t;
+  EXPECT_EQ(setup(kA, kC, kB, t, Cull::back), SetupResult::culled);
+  EXPECT_EQ(setup(kA, kB, kC, t, Cull::back), SetupResult::ok);
+}
+
+TEST(Setup, CullFrontDropsCounterClockwiseKeepsClockwise) {
+  Triangle<0> t;
+  EXPECT_EQ(setup(kA, kB, kC, t, Cull::front), SetupResult::culled);
+  EXPECT_EQ(setup(kA, kC, kB, t, Cull::front), SetupResult::ok);
+}
+
+TEST(Setup, CullNoneKeepsBoth) {
+  Triangle<0> t;
+  EXPECT_EQ(setup(kA, kB, kC, t, Cull::none), SetupResult::ok);
+  EXPECT_EQ(setup(kA, kC, kB, t, Cull::none), SetupResult::ok);
+}
+
+TEST(Setup, CollinearIsZeroArea) {
+  Triangle<0> t;
+  EXPECT_EQ(setup({-0.5f, -0.5f, 0, 1}, {0, 0, 0, 1}, {0.5f, 0.5f, 0, 1}, t, Cull::none), SetupResult::zero_area);
+  EXPECT_EQ(setup({-0.5f, 0.25f, 0, 1}, {0.75f, 0.25f, 0, 1}, {0.1f, 0.25f, 0, 1}, t, Cull::back),
+            SetupResult::zero_area)
+      << "zero area is reported before culling: a degenerate triangle has no facing";
+}
+
+TEST(Setup, VerticesSnappingTogetherIsZeroArea) {
+  // On a 64-pixel viewport one subpixel is 2/(64·256) = 1/8192 in NDC; 1e-5 is 0.08 of one,
+  // so B and C snap to the same point.
+  Triangle<0> t;
+  EXPECT_EQ(setup({-0.5f, -0.5f, 0, 1}, {0.25f, 0.25f, 0, 1}, {0.25f + 1e-5f, 0.25f, 0, 1}, t),
+            SetupResult::zero_area);
+  // Three distinct points that snap onto one line (the third is 0.1 subpixel off it).
+  EXPECT_EQ(setup({-0.5f, -0.5f, 0, 1}, {0.5f, 0.5f, 0, 1}, {0, 1.0f / 81920, 0, 1}, t), SetupResult::zero_area);
+  // ...but one whole subpixel off the line is a triangle.
+  EXPECT_EQ(setup({-0.5f, -0.5f, 0, 1}, {0.5f, 0.5f, 0, 1}, {0, 1.0f / 8192, 0, 1}, t), SetupResult::ok);
+}
+
+TEST(Setup, AreaIsPositiveAndEdgeIIsOppositeVertexI) {
+  for (const bool clockwise : {false, true}) {
+    SCOPED_TRACE(clockwise ? "clockwise" : "counter-clockwise");
+    Triangle<0> t;
+    ASSERT_EQ(clockwise ? setup(kA, kC, kB, t) : setup(kA, kB, kC, t), SetupResult::ok);
+    EXPECT_GT(t.area2, 0);
+    // Triangle (-0.5, -0.5), (0.5, -0.5), (0, 0.5) in NDC is 32 × 32 pixels: 2·area = 1024 px².
+    EXPECT_EQ(t.area2, 1024 * kScale * kScale);
+    for (int i = 0; i < 3; ++i) {
+      SCOPED_TRACE("edge " + std::to_string(i));
+      const auto at = [&](int v) { return t.edges[std::size_t(i)].at(t.window[std::size_t(v)][0], t.window[std::size_t(v)][1]); };
+      EXPECT_EQ(at(i), t.area2);
+      EXPECT_EQ(at((i + 1) % 3), 0);
+      EXPECT_EQ(at((i + 2) % 3), 0);
+    }
+  }
+}
+
+TEST(Setup, BoundsForCentresOnTheBoundingBox) {
+  // Window x from 2.5 to 5.5 and y from 3.5 to 9.5: the extreme pixel centres lie on the box.
+  const auto ndc = [](double px, double py) { return vec4(float(px / 32 - 1), float(1 - py / 32), 0, 1); };
+  Triangle<0> t;
+  ASSERT_EQ(setup(ndc(2.5, 3.5), ndc(5.5, 3.5), ndc(2.5, 9.5), t), SetupResult::ok);
+  EXPECT_EQ(t.bounds, (Rect{2, 3, 6, 10}));
+  // Shrunk by 1/256 pixel on each side, the extreme centres fall outside.
+  const double e = 1.0 / 256;
+  ASSERT_EQ(setup(ndc(2.5 + e, 3.5 + e), ndc(5.5 - e, 3.5 + e), ndc(2.5 + e, 9.5 - e), t), SetupResult::ok);
+  EXPECT_EQ(t.bounds, (Rect{3, 4, 5, 9}));
+}
+
+TEST(Setup, BoundsAreExactlyTheCandidatePixels) {
+  // Pixel (x, y) is a candidate when its centre (x·256 + 128, y·256 + 128) lies in the
+  // snapped triangle's bounding box (closed). Random triangles, some partly off the
+  // viewport so that window coordinates are negative (floor_div's business).
+  const unsigned seed = 1234;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> coord(-1.3f, 1.3f);
+  int tested = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    SCOPED_TRACE("seed " + std::to_string(seed) + ", trial " + std::to_string(trial));
+    Triangle<0> t;
+    // Mostly long thin triangles, some tiny: a, a + d, c with d small.
+    const vec4 a{coord(rng), coord(rng), 0, 1}, d{coord(rng) * 0.05f, coord(rng) * 0.05f, 0, 0};
+    const vec4 c{coord(rng), coord(rng), 0, 1};
+    if (setup(a, a + d, c, t) != SetupResult::ok) continue;
+    ++tested;
+    // The bounds are a product of two ranges: check each axis over a span wider than the viewport.
+    for (int k = 0; k < 2; ++k) {
+      const std::int64_t lo = std::min({t.window[0][std::size_t(k)], t.window[1][std::size_t(k)], t.window[2][std::size_t(k)]});
+      const std::int64_t hi = std::max({t.window[0][std::size_t(k)], t.window[1][std::size_t(k)], t.window[2][std::size_t(k)]});
+      const int begin = k == 0 ? t.bounds.x0 : t.bounds.y0, end = k == 0 ? t.bounds.x1 : t.bounds.y1;
+      for (int p = -60; p < 124; ++p) {
+        const std::int64_t centre = p * kScale + kScale / 2;
+        ASSERT_EQ(p >= begin && p < end, centre >= lo && centre <= hi)
+            << (k == 0 ? "column " : "row ") << p << ", snapped range [" << lo << ", " << hi << "]";
+      }
+    }
+  }
+  EXPECT_GT(tested, 1900);
+}
+
+TEST(Setup, TopLeftRule) {
+  // With y down and the area positive (clockwise on screen), a top edge runs right along
+  // a row and a left edge runs up the screen.
+  EXPECT_TRUE(glass::is_top_left(5, 0));    // top
+  EXPECT_FALSE(glass::is_top_left(-5, 0));  // bottom
+  EXPECT_TRUE(glass::is_top_left(0, -5));   // left, vertical
+  EXPECT_TRUE(glass::is_top_left(3, -5));   // left, slanted
+  EXPECT_TRUE(glass::is_top_left(-3, -5));
+  EXPECT_FALSE(glass::is_top_left(0, 5));  // right
+  EXPECT_FALSE(glass::is_top_left(3, 5));
+  EXPECT_FALSE(glass::is_top_left(-3, 5));
+}
+
+TEST(Setup, FloorDivRoundsTowardsMinusInfinity) {
+  EXPECT_EQ(glass::floor_div(7, 2), 3);
+  EXPECT_EQ(glass::floor_div(-7, 2), -4);
+  EXPECT_EQ(glass::floor_div(-8, 2), -4);
+  EXPECT_EQ(glass::floor_div(7, -2), -4);
+  EXPECT_EQ(glass::floor_div(-7, -2), 3);
+  EXPECT_EQ(glass::floor_div(0, 256), 0);
+  EXPECT_EQ(glass::floor_div(255, 256), 0);
+  EXPECT_EQ(glass::floor_div(256, 256), 1);
+  EXPECT_EQ(glass::floor_div(-1, 256), -1);
+  EXPECT_EQ(glass::floor_div(-256, 256), -1);
+  EXPECT_EQ(glass::floor_div(-257, 256), -2);
+}
+
+}  // namespace
