@@ -1,7 +1,13 @@
 // The one exception type Glass throws: a message that says what went wrong and where
 // (the file and line, or the offending value), so a caller can print it and exit non-zero.
+//
+// Two tiers of checks (after pbrt): preconditions on what a caller passes in throw
+// glass::Error with the values; GLASS_DCHECK guards the pipeline's own invariants in
+// inner loops, in Debug builds only (compiled out under NDEBUG), and aborts with the values.
 #pragma once
 
+#include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
@@ -12,4 +18,19 @@ class Error : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+namespace detail {
+[[noreturn]] inline void check_failed(const char* condition, const std::string& values, const char* file, int line) {
+  std::fprintf(stderr, "%s:%d: GLASS_DCHECK(%s) failed: %s\n", file, line, condition, values.c_str());
+  std::abort();
+}
+}  // namespace detail
+
 }  // namespace glass
+
+#ifdef NDEBUG
+#define GLASS_DCHECK(condition, values) ((void)0)
+#else
+// `values` is evaluated only when the check fails: build the message freely.
+#define GLASS_DCHECK(condition, values) \
+  ((condition) ? (void)0 : ::glass::detail::check_failed(#condition, (values), __FILE__, __LINE__))
+#endif

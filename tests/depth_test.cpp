@@ -208,8 +208,8 @@ TEST(Depth, ColorOnlyTargetDrawsWithoutDepthTest) {
 }
 
 TEST(Depth, ConstantDepthTriangleWritesZOverW) {
-  // z/w = 0.375 at every vertex, with w = 1, 2 and 4: every covered pixel gets 0.375, to
-  // within 4 ulps (the float barycentric weights sum to 1 only up to rounding).
+  // z/w = 0.375 at every vertex, with w = 1, 2 and 4: every covered pixel gets exactly
+  // 0.375 (interpolation is z0 + λ1 (z1 − z0) + λ2 (z2 − z0), exact for a constant).
   const std::vector<vec4> vertices{{-0.9f, -0.9f, 0.375f, 1}, {1.8f, -1.8f, 0.75f, 2}, {0, 3.6f, 1.5f, 4}};
   glass::RenderTarget t = blank();
   glass::draw(t, vertices, kTriangle, SolidShader{kRed});
@@ -221,7 +221,7 @@ TEST(Depth, ConstantDepthTriangleWritesZOverW) {
         continue;
       }
       ++pixels;
-      ASSERT_FLOAT_EQ(t.depth(x, y), 0.375f) << "pixel (" << x << ", " << y << ")";
+      ASSERT_EQ(t.depth(x, y), 0.375f) << "pixel (" << x << ", " << y << ")";
     }
   EXPECT_GT(pixels, 100);
 }

@@ -235,6 +235,32 @@ TEST(Interpolate, NoperspectiveDerivativesAreConstantPerTriangle) {
   }
 }
 
+// A varying with the same value at the three vertices is exactly that value at every
+// pixel, under perspective too: what an autograder comparing a flat colour relies on.
+struct ConstantShader {
+  struct Varyings {
+    vec3 color;
+  };
+  glass::VertexOut<Varyings> vertex(const vec4& clip) const { return {clip, {vec3(0.1f, 0.7f, 1.0f / 3.0f)}}; }
+  std::optional<vec4> fragment(const glass::Fragment<Varyings>& f) const { return vec4(f.varyings.color, 1); }
+};
+
+TEST(Interpolate, AValueTheSameAtEveryVertexIsExactEverywhere) {
+  const std::vector<vec4> vertices{{-0.9f, -0.9f, 0.2f, 1}, {1.8f, -1.8f, 0.9f, 2}, {0, 3.6f, 2.0f, 4}};
+  const std::vector<std::uint32_t> indices{0, 1, 2};
+  for (auto mode : {glass::Interpolation::perspective, glass::Interpolation::noperspective}) {
+    glass::RenderTarget t(64, 64);
+    t.clear(kBackground);
+    const glass::DrawStats stats = glass::draw(t, vertices, indices, ConstantShader{}, {.interpolation = mode});
+    ASSERT_GT(stats.fragments_shaded, 500u);
+    for (int y = 0; y < 64; ++y)
+      for (int x = 0; x < 64; ++x)
+        if (covered(t, x, y)) {
+          ASSERT_EQ(t.color(x, y), vec4(0.1f, 0.7f, 1.0f / 3.0f, 1)) << x << "," << y;
+        }
+  }
+}
+
 TEST(Interpolate, FlatDerivativesAreZero) {
   const Scene scene;
   const glass::RenderTarget t = scene.render(true, glass::Interpolation::flat);

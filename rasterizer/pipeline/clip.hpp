@@ -36,10 +36,15 @@ struct ClipPlane {
   float distance(const vec4& p) const { return normal.x * p.x + normal.y * p.y + normal.z * p.z + normal.w * p.w + offset; }
 };
 
-using ClipPlanes = std::array<ClipPlane, kClipPlaneCount>;
+// The clip volume: its planes, and the guard band they were made from.
+struct ClipPlanes {
+  float guard_x = 1, guard_y = 1;
+  std::array<ClipPlane, kClipPlaneCount> planes;
+  const ClipPlane& operator[](int i) const { return planes[std::size_t(i)]; }
+};
 
 inline ClipPlanes make_clip_planes(float guard_x, float guard_y) {
-  return {{
+  return {guard_x, guard_y, {{
       {{0, 0, 0, 1}, -kMinW},
       {{0, 0, 1, 0}},         // near: z >= 0
       {{0, 0, -1, 1}},        // far: z <= w
@@ -47,7 +52,7 @@ inline ClipPlanes make_clip_planes(float guard_x, float guard_y) {
       {{-1, 0, 0, guard_x}},  // x <=  g_x w
       {{0, 1, 0, guard_y}},   // y >= -g_y w
       {{0, -1, 0, guard_y}},  // y <=  g_y w
-  }};
+  }}};
 }
 
 template <int N>
@@ -99,10 +104,9 @@ void clip_polygon_against(const ClipPlane& plane, const ClipPolygon<N>& in, Clip
 // overflows the fixed-point window coordinates. So the vertices of a cut polygon are moved
 // onto the closed volume, which changes a clip-space coordinate by no more than that
 // rounding error. It is a function of the vertex alone, so two triangles sharing an edge
-// still agree on its cut points bit for bit. planes[3] and planes[5] hold g_x and g_y
-// (see make_clip_planes).
+// still agree on its cut points bit for bit.
 inline vec4 clamp_to_volume(const ClipPlanes& planes, vec4 p) {
-  const float gx = planes[3].normal.w, gy = planes[5].normal.w;
+  const float gx = planes.guard_x, gy = planes.guard_y;
   p.w = std::max(p.w, kMinW);
   p.z = std::clamp(p.z, 0.0f, p.w);
   p.x = std::clamp(p.x, -(gx * p.w), gx * p.w);

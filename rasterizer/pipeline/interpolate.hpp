@@ -6,6 +6,9 @@
 //   a = Σ λ_i a_i q_i / Σ λ_i q_i,  q_i = 1/w_i
 // (Heckbert and Moreton, "Interpolation for polygon texture mapping and shading", 1991),
 // i.e. a = Σ μ_i a_i with the perspective-corrected barycentrics μ_i = λ_i q_i / Σ λ_j q_j.
+// Both are evaluated as a_0 + μ_1 (a_1 − a_0) + μ_2 (a_2 − a_0), the same sum since the
+// weights add up to 1, but exact for a value that is the same at the three vertices
+// (float weights do not add up to exactly 1).
 #pragma once
 
 #include <algorithm>
@@ -23,7 +26,7 @@ vec3 screen_barycentrics(const Triangle<N>& t, const EdgeValues& e) {
 
 template <int N>
 float interpolate_depth(const Triangle<N>& t, const vec3& lambda) {
-  return std::clamp(lambda[0] * t.z[0] + lambda[1] * t.z[1] + lambda[2] * t.z[2], 0.0f, 1.0f);
+  return std::clamp(t.z[0] + lambda[1] * t.z_deltas[0] + lambda[2] * t.z_deltas[1], 0.0f, 1.0f);
 }
 
 // The weights the varyings are blended with (unused for flat interpolation).
@@ -38,7 +41,7 @@ template <int N>
 Floats<N> interpolate_varyings(const Triangle<N>& t, const vec3& mu, Interpolation mode) {
   if (mode == Interpolation::flat) return t.provoking;
   Floats<N> out;
-  for (int k = 0; k < N; ++k) out[k] = mu[0] * t.varyings[0][k] + mu[1] * t.varyings[1][k] + mu[2] * t.varyings[2][k];
+  for (int k = 0; k < N; ++k) out[k] = t.varyings[0][k] + mu[1] * t.varying_deltas[0][k] + mu[2] * t.varying_deltas[1][k];
   return out;
 }
 
@@ -59,7 +62,8 @@ Floats<N> varying_derivatives(const Triangle<N>& t, const vec3& lambda, const ve
     const float dd = g[0] * t.q[0] + g[1] * t.q[1] + g[2] * t.q[2];
     for (int i = 0; i < 3; ++i) dmu[i] = (t.q[i] * g[i] - mu[i] * dd) / d;
   }
-  for (int k = 0; k < N; ++k) out[k] = dmu[0] * t.varyings[0][k] + dmu[1] * t.varyings[1][k] + dmu[2] * t.varyings[2][k];
+  // Σ dμ_i = 0, so d/dx (a_0 + μ_1 Δ_1 + μ_2 Δ_2) = dμ_1 Δ_1 + dμ_2 Δ_2.
+  for (int k = 0; k < N; ++k) out[k] = dmu[1] * t.varying_deltas[0][k] + dmu[2] * t.varying_deltas[1][k];
   return out;
 }
 

@@ -11,8 +11,10 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <string>
 #include <type_traits>
 
+#include "../error.hpp"
 #include "clip.hpp"
 #include "options.hpp"
 #include "rect.hpp"
@@ -50,6 +52,10 @@ struct Triangle {
   std::array<float, 3> z{};  // window depth z/w, in [0, 1]
   std::array<float, 3> q{};  // 1/w, for perspective-correct interpolation
   std::array<Floats<N>, 3> varyings{};
+  // a1 − a0 and a2 − a0 (and z1 − z0, z2 − z0): interpolating as a0 + μ1·Δ1 + μ2·Δ2
+  // keeps a value that is the same at all three vertices exactly that value.
+  std::array<Floats<N>, 2> varying_deltas{};
+  std::array<float, 2> z_deltas{};
   Floats<N> provoking{};  // the first vertex of the original triangle, for flat interpolation
   bool front_facing = true;
   Rect bounds;  // pixels whose centres the snapped triangle's bounding box contains
@@ -79,11 +85,14 @@ SetupResult setup_triangle(const ClipVertex<N>& a, const ClipVertex<N>& b, const
   const ClipVertex<N>* v[3] = {&a, &b, &c};
   for (int i = 0; i < 3; ++i) {
     const vec4& p = v[i]->position;
+    GLASS_DCHECK(p.w >= kMinW, "clip w = " + std::to_string(p.w) + ": the clipper let through a vertex behind the eye");
     // The divide and the viewport transform in double: the snapped position is the
     // correctly rounded one, and the same in every build.
     const double inv_w = 1.0 / double(p.w);
     const double x = viewport.x0 + (double(p.x) * inv_w + 1.0) * 0.5 * viewport.width();
     const double y = viewport.y0 + (1.0 - double(p.y) * inv_w) * 0.5 * viewport.height();
+    GLASS_DCHECK(std::abs(x) <= 2 * kGuardBandPixels && std::abs(y) <= 2 * kGuardBandPixels,
+                 "window (" + std::to_string(x) + ", " + std::to_string(y) + ") is outside the guard band");
     t.window[i] = {std::int64_t(std::nearbyint(x * kSubpixelScale)), std::int64_t(std::nearbyint(y * kSubpixelScale))};
     t.z[i] = float(std::clamp(double(p.z) * inv_w, 0.0, 1.0));
     t.q[i] = float(inv_w);
@@ -104,6 +113,10 @@ SetupResult setup_triangle(const ClipVertex<N>& a, const ClipVertex<N>& b, const
     t.area2 = -t.area2;
   }
   t.inv_area2 = float(1.0 / double(t.area2));
+  for (int i = 0; i < 2; ++i) {
+    t.z_deltas[i] = t.z[i + 1] - t.z[0];
+    for (int k = 0; k < N; ++k) t.varying_deltas[i][k] = t.varyings[i + 1][k] - t.varyings[0][k];
+  }
   for (int i = 0; i < 3; ++i) t.edges[i] = make_edge(t.window[(i + 1) % 3], t.window[(i + 2) % 3]);
   // Pixel x is a candidate when its centre, x·256 + 128, lies in [min, max].
   const auto lo = [](std::int64_t m) { return int(floor_div(m - kSubpixelScale / 2 + kSubpixelScale - 1, kSubpixelScale)); };
