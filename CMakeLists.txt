@@ -30,6 +30,7 @@ add_library(glass
   rasterizer/pipeline/render_target.cpp
   rasterizer/pipeline/stats.cpp
   rasterizer/texture/image.cpp
+  rasterizer/texture/mipmap.cpp
   rasterizer/texture/sampler.cpp
   rasterizer/texture/texture.cpp
 )

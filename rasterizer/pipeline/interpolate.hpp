@@ -68,3 +68,34 @@ Floats<N> varying_derivatives(const Triangle<N>& t, const vec3& lambda, const ve
 }
 
 }  // namespace glass
+
+namespace glass {
+
+// The varyings as interpolated at the centre of pixel (x, y), inside the triangle or not:
+// what a GPU's helper invocation in a 2x2 quad computes. Where the perspective divide
+// has no meaning so far outside (Σ λ q <= 0), it returns the analytic extrapolation
+// from `fallback`'s pixel instead: finite, never NaN.
+template <int N>
+Floats<N> varyings_at(const Triangle<N>& t, int x, int y, Interpolation mode) {
+  const std::int64_t cx = std::int64_t(x) * kSubpixelScale + kSubpixelScale / 2;
+  const std::int64_t cy = std::int64_t(y) * kSubpixelScale + kSubpixelScale / 2;
+  const EdgeValues e{t.edges[0].at(cx, cy), t.edges[1].at(cx, cy), t.edges[2].at(cx, cy)};
+  const vec3 lambda = screen_barycentrics(t, e);
+  if (mode == Interpolation::perspective && !(lambda[0] * t.q[0] + lambda[1] * t.q[1] + lambda[2] * t.q[2] > 0))
+    return interpolate_varyings(t, lambda, Interpolation::noperspective);
+  return interpolate_varyings(t, varying_weights(t, lambda, mode), mode);
+}
+
+// GPU-style derivatives (GLSL's dFdxFine, dFdyFine): the difference across the 2x2 quad
+// that pixel (x, y) belongs to, along x (axis 0) or y (axis 1, downwards).
+template <int N>
+Floats<N> quad_derivatives(const Triangle<N>& t, int x, int y, Interpolation mode, int axis) {
+  const int x0 = axis == 0 ? (x & ~1) : x, y0 = axis == 1 ? (y & ~1) : y;
+  const Floats<N> a = varyings_at(t, x0, y0, mode);
+  const Floats<N> b = varyings_at(t, x0 + (axis == 0), y0 + (axis == 1), mode);
+  Floats<N> d;
+  for (int k = 0; k < N; ++k) d[k] = b[k] - a[k];
+  return d;
+}
+
+}  // namespace glass

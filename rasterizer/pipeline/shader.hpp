@@ -39,6 +39,11 @@ struct Fragment {
   // right (dFdx) and per row down (dFdy): computed only when called.
   V dFdx() const { return from_floats<V>(varying_derivatives(*triangle_, lambda_, mu_, mode_, 0)); }
   V dFdy() const { return from_floats<V>(varying_derivatives(*triangle_, lambda_, mu_, mode_, 1)); }
+  // The same as a GPU computes them: differences between the pixels of the 2x2 quad this
+  // pixel belongs to (GLSL's dFdxFine, dFdyFine), the neighbours interpolated whether or
+  // not the triangle covers them.
+  V dFdx_quad() const { return from_floats<V>(quad_derivatives(*triangle_, pixel.x, pixel.y, mode_, 0)); }
+  V dFdy_quad() const { return from_floats<V>(quad_derivatives(*triangle_, pixel.x, pixel.y, mode_, 1)); }
 
   // Built by the pipeline (make_fragment), not by shaders.
   const Triangle<varying_count<V>>* triangle_ = nullptr;

@@ -2,49 +2,156 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace glass {
 
 namespace {
 
-// Repeat keeps only the fraction of the coordinate before scaling, so u = 1e6 + 0.25
-// reads the same texel as u = 0.25 (to float precision) and never overflows an int.
-float wrap_coordinate(float u, Wrap wrap) {
+// The coordinate brought into one period before it is scaled to texels, so that
+// u = 1e6 + 0.25 reads what u = 0.25 reads (to float precision) and no index overflows:
+// repeat into [0, 1), mirrored repeat into [0, 2), the clamps into [−1, 2] (enough to
+// reach every texel and the border). A non-finite coordinate reads as 0.
+float reduce(float u, Wrap wrap) {
   if (!std::isfinite(u)) return 0.0f;
-  if (wrap == Wrap::repeat) return u - std::floor(u);
-  return std::clamp(u, 0.0f, 1.0f);  // clamp-to-edge; the index is clamped again below
+  switch (wrap) {
+    case Wrap::repeat: return u - std::floor(u);
+    case Wrap::mirrored_repeat: return u - 2.0f * std::floor(u * 0.5f);
+    case Wrap::clamp_to_edge:
+    case Wrap::clamp_to_border: return std::clamp(u, -1.0f, 2.0f);
+  }
+  return 0.0f;
+}
+
+vec4 fetch(const MipLevel& level, int i, int j, const SamplerState& s) {
+  const int a = wrap_index(i, level.width, s.wrap_u), b = wrap_index(j, level.height, s.wrap_v);
+  return (a < 0 || b < 0) ? s.border_color : level.texel(a, b);
+}
+
+SamplerState with_wraps(Wrap u, Wrap v) {
+  SamplerState s;
+  s.wrap_u = u, s.wrap_v = v;
+  return s;
 }
 
 }  // namespace
 
 int wrap_index(int i, int size, Wrap wrap) {
-  if (wrap == Wrap::repeat) return ((i % size) + size) % size;
-  return std::clamp(i, 0, size - 1);
+  switch (wrap) {
+    case Wrap::repeat: return ((i % size) + size) % size;
+    case Wrap::mirrored_repeat: {
+      const int k = ((i % (2 * size)) + 2 * size) % (2 * size);  // period 2·size: 0..size−1, then back
+      return k < size ? k : 2 * size - 1 - k;
+    }
+    case Wrap::clamp_to_edge: return std::clamp(i, 0, size - 1);
+    case Wrap::clamp_to_border: return (i < 0 || i >= size) ? -1 : i;
+  }
+  return 0;
 }
 
-vec4 sample_nearest(const Texture& t, vec2 uv, Wrap wrap_u, Wrap wrap_v) {
-  const float u = wrap_coordinate(uv.x, wrap_u), v = wrap_coordinate(uv.y, wrap_v);
-  const int i = wrap_index(int(std::floor(u * float(t.width()))), t.width(), wrap_u);
-  const int j = wrap_index(int(std::floor(v * float(t.height()))), t.height(), wrap_v);
-  return t.texel(i, j);
+vec4 sample_nearest(const MipLevel& level, vec2 uv, const SamplerState& s) {
+  const float u = reduce(uv.x, s.wrap_u), v = reduce(uv.y, s.wrap_v);
+  return fetch(level, int(std::floor(u * float(level.width))), int(std::floor(v * float(level.height))), s);
 }
 
-vec4 sample_bilinear(const Texture& t, vec2 uv, Wrap wrap_u, Wrap wrap_v) {
-  const float x = wrap_coordinate(uv.x, wrap_u) * float(t.width()) - 0.5f;
-  const float y = wrap_coordinate(uv.y, wrap_v) * float(t.height()) - 0.5f;
-  const float x0f = std::floor(x), y0f = std::floor(y);
-  const float fx = x - x0f, fy = y - y0f;
-  const int x0 = int(x0f), y0 = int(y0f);
-  const int i0 = wrap_index(x0, t.width(), wrap_u), i1 = wrap_index(x0 + 1, t.width(), wrap_u);
-  const int j0 = wrap_index(y0, t.height(), wrap_v), j1 = wrap_index(y0 + 1, t.height(), wrap_v);
-  const vec4 bottom = t.texel(i0, j0) * (1 - fx) + t.texel(i1, j0) * fx;
-  const vec4 top = t.texel(i0, j1) * (1 - fx) + t.texel(i1, j1) * fx;
+vec4 sample_bilinear(const MipLevel& level, vec2 uv, const SamplerState& s) {
+  const float x = reduce(uv.x, s.wrap_u) * float(level.width) - 0.5f;
+  const float y = reduce(uv.y, s.wrap_v) * float(level.height) - 0.5f;
+  const float x0 = std::floor(x), y0 = std::floor(y);
+  const float fx = x - x0, fy = y - y0;
+  const int i = int(x0), j = int(y0);
+  const vec4 bottom = fetch(level, i, j, s) * (1 - fx) + fetch(level, i + 1, j, s) * fx;
+  const vec4 top = fetch(level, i, j + 1, s) * (1 - fx) + fetch(level, i + 1, j + 1, s) * fx;
   return bottom * (1 - fy) + top * fy;
 }
 
-vec4 texture(const Sampler2D& s, vec2 uv) {
-  return s.state.mag_filter == Filter::nearest ? sample_nearest(*s.texture, uv, s.state.wrap_u, s.state.wrap_v)
-                                               : sample_bilinear(*s.texture, uv, s.state.wrap_u, s.state.wrap_v);
+vec4 sample_nearest(const Texture& t, vec2 uv, Wrap wrap_u, Wrap wrap_v) {
+  return sample_nearest(t.level(0), uv, with_wraps(wrap_u, wrap_v));
+}
+vec4 sample_bilinear(const Texture& t, vec2 uv, Wrap wrap_u, Wrap wrap_v) {
+  return sample_bilinear(t.level(0), uv, with_wraps(wrap_u, wrap_v));
+}
+
+namespace {
+
+float length_in_texels(const Texture& t, vec2 d) {
+  const double x = double(d.x) * t.width(), y = double(d.y) * t.height();
+  const double r = std::sqrt(x * x + y * y);
+  return std::isnan(r) ? std::numeric_limits<float>::infinity() : float(r);
+}
+
+float clamp_lod(float lambda, const SamplerState& s) {
+  if (std::isnan(lambda)) lambda = std::numeric_limits<float>::infinity();
+  return std::clamp(lambda + s.lod_bias, s.min_lod, s.max_lod);
+}
+
+// Minification at level of detail λ > 0 (GL 4.6, section 8.14.3).
+vec4 minify(const Texture& t, vec2 uv, float lod, const SamplerState& s) {
+  const auto filter = [&](const MipLevel& level) {
+    return s.min_filter == Filter::nearest ? sample_nearest(level, uv, s) : sample_bilinear(level, uv, s);
+  };
+  const int last = t.level_count() - 1;
+  switch (s.mip_filter) {
+    case MipFilter::none: return filter(t.level(0));
+    case MipFilter::nearest: {
+      // d = ceil(λ + 1/2) − 1 for λ > 1/2, else 0 (equation 8.26), at most the last level.
+      const int d = lod > 0.5f ? int(std::min(std::ceil(lod + 0.5f) - 1.0f, float(last))) : 0;
+      return filter(t.level(d));
+    }
+    case MipFilter::linear: {
+      if (lod >= float(last)) return filter(t.level(last));
+      const int d = int(std::floor(lod));
+      const float f = lod - float(d);
+      return filter(t.level(d)) * (1 - f) + filter(t.level(d + 1)) * f;
+    }
+  }
+  return vec4(0);
+}
+
+}  // namespace
+
+float footprint_texels(const Texture& t, vec2 duv_dx, vec2 duv_dy) {
+  return std::max(length_in_texels(t, duv_dx), length_in_texels(t, duv_dy));
+}
+
+float texture_lod(const Texture& t, const SamplerState& s, vec2 duv_dx, vec2 duv_dy) {
+  return clamp_lod(std::log2(footprint_texels(t, duv_dx, duv_dy)), s);
+}
+
+vec4 texture(const Sampler2D& sampler, vec2 uv) { return texture_lod(sampler, uv, 0.0f); }
+
+vec4 texture_lod(const Sampler2D& sampler, vec2 uv, float lod) {
+  const SamplerState& s = sampler.state;
+  const float lambda = clamp_lod(lod, s);
+  if (lambda <= 0.0f)  // magnification (or the base level exactly)
+    return s.mag_filter == Filter::nearest ? sample_nearest(sampler.texture->level(0), uv, s)
+                                           : sample_bilinear(sampler.texture->level(0), uv, s);
+  return minify(*sampler.texture, uv, lambda, s);
+}
+
+// Anisotropic filtering as EXT_texture_filter_anisotropic describes it: with the
+// footprint's longer axis P_max and shorter P_min (in texels), take
+// N = min(ceil(P_max / P_min), max_anisotropy) probes spread evenly along the longer
+// axis, each filtered at λ = log2(P_max / N), and average them.
+vec4 texture_grad(const Sampler2D& sampler, vec2 uv, vec2 duv_dx, vec2 duv_dy) {
+  const Texture& t = *sampler.texture;
+  const SamplerState& s = sampler.state;
+  const int max_aniso = std::clamp(s.max_anisotropy, 1, 16);
+  const float px = length_in_texels(t, duv_dx), py = length_in_texels(t, duv_dy);
+  if (max_aniso == 1 || s.mip_filter == MipFilter::none)
+    return texture_lod(sampler, uv, std::log2(std::max(px, py)));
+  const float p_max = std::max(px, py), p_min = std::min(px, py);
+  const vec2 major = px >= py ? duv_dx : duv_dy;
+  const float ratio = p_min > 0 ? std::ceil(p_max / p_min) : float(max_aniso);
+  const int n = std::isfinite(ratio) ? std::clamp(int(std::min(ratio, 16.0f)), 1, max_aniso) : max_aniso;
+  const float lod = std::log2(p_max / float(n));
+  if (n == 1) return texture_lod(sampler, uv, lod);
+  vec4 sum(0);
+  for (int k = 0; k < n; ++k) {
+    const float offset = (float(k) + 0.5f) / float(n) - 0.5f;  // evenly over [−½, ½] of the major axis
+    sum += texture_lod(sampler, uv + offset * major, lod);
+  }
+  return sum / float(n);
 }
 
 }  // namespace glass
