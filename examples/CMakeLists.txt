@@ -7,10 +7,14 @@ function(glass_example name)
 endfunction()
 
 glass_example(hello_texture 01_hello_texture/main.cpp)
+glass_example(photo_cube 02_photo_cube/main.cpp)
+glass_example(texture_filtering 03_texture_filtering/main.cpp)
 
 # The default showcase: every example, images into <source>/out/.
 add_custom_target(showcase
   COMMAND hello_texture ${PROJECT_SOURCE_DIR}/out
-  DEPENDS hello_texture
+  COMMAND photo_cube ${PROJECT_SOURCE_DIR}/out
+  COMMAND texture_filtering ${PROJECT_SOURCE_DIR}/out
+  DEPENDS hello_texture photo_cube texture_filtering
   COMMENT "Rendering the showcase into ${PROJECT_SOURCE_DIR}/out"
   VERBATIM)
