@@ -56,11 +56,12 @@ TEST(RenderTarget, AFailedSaveThrowsAndLeavesNoFile) {
   EXPECT_THROW(t.save(dir / "x.png"), glass::Error);
   EXPECT_FALSE(std::filesystem::exists(dir / "x.png"));
 
-  const auto before = std::distance(std::filesystem::directory_iterator(glass::testing::output_dir()), {});
-  EXPECT_THROW(t.save(tmp("x.unknown")), glass::Error);
-  EXPECT_FALSE(std::filesystem::exists(tmp("x.unknown")));
-  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(glass::testing::output_dir()), {}), before)
-      << "a temporary file was left behind";
+  // A folder of its own: other test processes write into test_output/ meanwhile.
+  const auto own = tmp("failed_save");
+  std::filesystem::remove_all(own);
+  std::filesystem::create_directories(own);
+  EXPECT_THROW(t.save(own / "x.unknown"), glass::Error);
+  EXPECT_TRUE(std::filesystem::is_empty(own)) << "a file was left behind";
 }
 
 TEST(RenderTarget, SavingReplacesAnExistingFileWhole) {

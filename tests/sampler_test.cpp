@@ -925,3 +925,28 @@ TEST(QuadDerivatives, FiniteAtTriangleEdgesWhereQuadNeighboursAreOutside) {
 }
 
 }  // namespace
+
+namespace {
+
+// A point footprint (zero derivatives) is one probe of the base level, exactly: no
+// anisotropic probes, no rounding from averaging sixteen copies.
+TEST(SamplerAnisotropic, APointFootprintIsOneExactProbe) {
+  const glass::Texture t = random_texture(64, 64, 15);
+  for (vec2 uv : {vec2(0.3f, 0.7f), vec2(0.01f, 0.99f)})
+    EXPECT_EQ(glass::texture_grad(anisotropic(t, 16), uv, {0, 0}, {0, 0}), glass::texture_lod(anisotropic(t, 16), uv, 0.0f));
+}
+
+// GL clamps a coordinate of +infinity to the far edge under clamp-to-edge; NaN reads as 0.
+TEST(SamplerNonFinite, InfinityClampsToItsEdge) {
+  const glass::MipLevel level = level_4x2();
+  const float inf = std::numeric_limits<float>::infinity();
+  const glass::SamplerState s = state(Wrap::clamp_to_edge, Wrap::clamp_to_edge);
+  EXPECT_EQ(glass::sample_nearest(level, {inf, inf}, s), T(3, 1));
+  EXPECT_EQ(glass::sample_nearest(level, {-inf, -inf}, s), T(0, 0));
+  EXPECT_EQ(glass::sample_bilinear(level, {inf, -inf}, s), T(3, 0));
+  EXPECT_EQ(glass::sample_nearest(level, {std::nanf(""), 0.9f}, s), T(0, 1));
+  const glass::SamplerState border = state(Wrap::clamp_to_border, Wrap::clamp_to_border);
+  EXPECT_EQ(glass::sample_nearest(level, {inf, 0.25f}, border), kBorderColor);
+}
+
+}  // namespace

@@ -26,6 +26,8 @@
 //     EXT_texture_filter_anisotropic's probes are different formulas by design, so
 //     only the level-0 lookups they share are comparable.
 //   - Alpha: the file has none; Glass fills 1, OIIO its `fill` value.
+#include <unistd.h>
+
 #include <OpenImageIO/imageio.h>
 #include <OpenImageIO/texture.h>
 
@@ -50,7 +52,10 @@ constexpr int kWidth = 16, kHeight = 8;
 class TextureSystem : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    path_ = new std::filesystem::path(glass::testing::output_dir() / "texture_system_random.exr");
+    // One file per process: ctest runs this suite's tests as parallel processes, each
+    // writing the texture in its set-up, and one must never read another's half-written file.
+    path_ = new std::filesystem::path(glass::testing::output_dir() /
+                                      ("texture_system_random_" + std::to_string(::getpid()) + ".exr"));
     pixels_ = new std::vector<float>(std::size_t(kWidth * kHeight * 3));
     std::mt19937 rng(20240607);
     std::uniform_real_distribution<float> unit(0.0f, 1.0f);

@@ -73,8 +73,8 @@ namespace glass {
 
 // The varyings as interpolated at the centre of pixel (x, y), inside the triangle or not:
 // what a GPU's helper invocation in a 2x2 quad computes. Where the perspective divide
-// has no meaning so far outside (Σ λ q <= 0), it returns the analytic extrapolation
-// from `fallback`'s pixel instead: finite, never NaN.
+// has no meaning so far outside (Σ λ q <= 0: past the horizon), it returns the
+// screen-space (noperspective) extrapolation instead: finite, never NaN.
 template <int N>
 Floats<N> varyings_at(const Triangle<N>& t, int x, int y, Interpolation mode) {
   const std::int64_t cx = std::int64_t(x) * kSubpixelScale + kSubpixelScale / 2;

@@ -11,12 +11,13 @@ namespace {
 // The coordinate brought into one period before it is scaled to texels, so that
 // u = 1e6 + 0.25 reads what u = 0.25 reads (to float precision) and no index overflows:
 // repeat into [0, 1), mirrored repeat into [0, 2), the clamps into [−1, 2] (enough to
-// reach every texel and the border). A non-finite coordinate reads as 0.
+// reach every texel and the border). NaN reads as 0; an infinity clamps to its edge
+// under the clamps, and reads as 0 under the repeats (it has no fraction).
 float reduce(float u, Wrap wrap) {
-  if (!std::isfinite(u)) return 0.0f;
+  if (std::isnan(u)) return 0.0f;
   switch (wrap) {
-    case Wrap::repeat: return u - std::floor(u);
-    case Wrap::mirrored_repeat: return u - 2.0f * std::floor(u * 0.5f);
+    case Wrap::repeat: return std::isinf(u) ? 0.0f : u - std::floor(u);
+    case Wrap::mirrored_repeat: return std::isinf(u) ? 0.0f : u - 2.0f * std::floor(u * 0.5f);
     case Wrap::clamp_to_edge:
     case Wrap::clamp_to_border: return std::clamp(u, -1.0f, 2.0f);
   }
@@ -142,7 +143,8 @@ vec4 texture_grad(const Sampler2D& sampler, vec2 uv, vec2 duv_dx, vec2 duv_dy) {
     return texture_lod(sampler, uv, std::log2(std::max(px, py)));
   const float p_max = std::max(px, py), p_min = std::min(px, py);
   const vec2 major = px >= py ? duv_dx : duv_dy;
-  const float ratio = p_min > 0 ? std::ceil(p_max / p_min) : float(max_aniso);
+  // A point footprint (both axes 0) needs one probe; a line (one axis 0) the most allowed.
+  const float ratio = p_max == 0 ? 1.0f : p_min > 0 ? std::ceil(p_max / p_min) : float(max_aniso);
   const int n = std::isfinite(ratio) ? std::clamp(int(std::min(ratio, 16.0f)), 1, max_aniso) : max_aniso;
   const float lod = std::log2(p_max / float(n));
   if (n == 1) return texture_lod(sampler, uv, lod);
