@@ -1,0 +1,30 @@
+// Cameras and transforms, with GLM (right-handed; clip depth [0, 1], see math.hpp).
+#pragma once
+
+#include "../math.hpp"
+
+namespace glass {
+
+struct Camera {
+  vec3 eye{0, 0, 3};
+  vec3 target{0, 0, 0};
+  vec3 up{0, 1, 0};
+  float fov_y_degrees = 45.0f;  // perspective
+  bool orthographic = false;
+  float ortho_height = 2.0f;  // the view volume's height, for orthographic
+  float near = 0.1f, far = 100.0f;
+
+  mat4 view() const { return glm::lookAt(eye, target, up); }
+  mat4 projection(float aspect) const {
+    if (!orthographic) return glm::perspective(glm::radians(fov_y_degrees), aspect, near, far);
+    const float h = ortho_height / 2, w = h * aspect;
+    return glm::ortho(-w, w, -h, h, near, far);
+  }
+  mat4 view_projection(float aspect) const { return projection(aspect) * view(); }
+};
+
+// Normals transform by the inverse transpose of the model matrix's upper 3x3: under a
+// non-uniform scale the model matrix itself would tilt them off the surface.
+inline mat3 normal_matrix(const mat4& model) { return glm::transpose(glm::inverse(mat3(model))); }
+
+}  // namespace glass

@@ -1,0 +1,77 @@
+// Reflectance: the formulas every shader shares, one function each, with its source.
+// All take unit vectors pointing away from the surface (n normal, l to the light, v to the
+// eye) and are defined everywhere: no NaN for zero vectors, exponent 0, or a light at the
+// surface point.
+#pragma once
+
+#include <cmath>
+
+#include "../math.hpp"
+#include "lights.hpp"
+
+namespace glass {
+
+// normalize(v), or `fallback` when v has no direction (zero, denormal, non-finite length).
+inline vec3 safe_normalize(vec3 v, vec3 fallback = vec3(0, 0, 1)) {
+  const float len = glm::length(v);
+  return (len > 1e-30f && std::isfinite(len)) ? v / len : fallback;
+}
+
+// Lambert: max(n·l, 0).
+inline float lambert(vec3 n, vec3 l) { return std::max(glm::dot(n, l), 0.0f); }
+
+// Phong (1975): (r·v)^s with r = reflect(−l, n) = 2(n·l)n − l; zero on the dark side
+// (n·l <= 0). pow(0, 0) is taken as 1, so s = 0 is a constant lobe on the lit side.
+inline float phong_specular(vec3 n, vec3 l, vec3 v, float s) {
+  if (glm::dot(n, l) <= 0) return 0;
+  const vec3 r = 2.0f * glm::dot(n, l) * n - l;
+  const float rv = std::max(glm::dot(r, v), 0.0f);
+  return s == 0 ? 1.0f : std::pow(rv, s);
+}
+
+// Blinn-Phong (Blinn 1977): (n·h)^s with h = normalize(l + v); zero on the dark side.
+inline float blinn_phong_specular(vec3 n, vec3 l, vec3 v, float s) {
+  if (glm::dot(n, l) <= 0) return 0;
+  const vec3 h = safe_normalize(l + v, n);  // l = −v: no half vector; take the normal
+  const float nh = std::max(glm::dot(n, h), 0.0f);
+  return s == 0 ? 1.0f : std::pow(nh, s);
+}
+
+enum class Specular { none, phong, blinn_phong };
+
+struct Material {
+  vec3 diffuse{0.8f, 0.8f, 0.8f};
+  vec3 specular{0, 0, 0};
+  float shininess = 32.0f;
+  Specular specular_model = Specular::blinn_phong;
+};
+
+// 1 / (c + l·d + q·d²) for a point light at distance d; 1 without attenuation.
+inline float attenuation(const PointLight& light, float d) {
+  const float k = light.constant + light.linear * d + light.quadratic * d * d;
+  return k > 0 ? 1.0f / k : 1.0f;
+}
+
+// The colour reflected at a surface point p with normal n seen from `eye`:
+// ambient·diffuse + Σ lights (diffuse·lambert + specular·lobe)·colour·attenuation.
+// A point light at p itself has no direction: it contributes nothing.
+inline vec3 shade(const Lights& lights, const Material& m, vec3 p, vec3 n, vec3 eye) {
+  const vec3 v = safe_normalize(eye - p, n);
+  vec3 c = lights.ambient * m.diffuse;
+  const auto add = [&](vec3 l, vec3 radiance) {
+    float spec = 0;
+    if (m.specular_model == Specular::phong) spec = phong_specular(n, l, v, m.shininess);
+    if (m.specular_model == Specular::blinn_phong) spec = blinn_phong_specular(n, l, v, m.shininess);
+    c += radiance * (m.diffuse * lambert(n, l) + m.specular * spec);
+  };
+  for (const PointLight& light : lights.points) {
+    const vec3 to_light = light.position - p;
+    const float d = glm::length(to_light);
+    if (!(d > 0)) continue;
+    add(to_light / d, light.color * attenuation(light, d));
+  }
+  for (const DirectionalLight& light : lights.directionals) add(safe_normalize(-light.direction), light.color);
+  return c;
+}
+
+}  // namespace glass

@@ -1,0 +1,31 @@
+// Gouraud shading (1971): lighting evaluated at the vertices, the colour interpolated.
+#pragma once
+
+#include <optional>
+
+#include "../../pipeline/shader.hpp"
+#include "../../geometry/mesh.hpp"
+#include "../camera.hpp"
+#include "../reflectance.hpp"
+
+namespace glass {
+
+struct GouraudShader {
+  struct Varyings {
+    vec3 color;
+  };
+  mat4 model{1}, view_projection{1};
+  mat3 normals{1};  // normal_matrix(model)
+  const Lights* lights = nullptr;
+  Material material;
+  vec3 eye{0, 0, 3};
+
+  VertexOut<Varyings> vertex(const MeshVertex& in) const {
+    const vec4 world = model * vec4(in.position, 1.0f);
+    const vec3 n = safe_normalize(normals * in.normal);
+    return {view_projection * world, {shade(*lights, material, vec3(world), n, eye)}};
+  }
+  std::optional<vec4> fragment(const Fragment<Varyings>& f) const { return vec4(f.varyings.color, 1.0f); }
+};
+
+}  // namespace glass

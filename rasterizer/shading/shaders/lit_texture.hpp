@@ -1,0 +1,54 @@
+// The lecture's textured-and-lit shader, reproduced operation for operation so that a
+// student can compare it with their WebGL version:
+//
+//   vLightWeighting = uUseLighting
+//       ? uAmbientColor + uPointLightingColor * max(dot(normalize(vTransformedNormal.xyz),
+//                                                       normalize(uPointLightingLocation - vPosition.xyz)), 0.0)
+//       : vec3(1.0);
+//   fragmentColor = uUseTextures ? texture2D(uSampler, vec2(vTextureCoord.s, vTextureCoord.t))
+//                                : vec4(1.0);
+//   gl_FragColor = vec4(fragmentColor.rgb * vLightWeighting, fragmentColor.a);
+//
+// (per fragment, in world space here). The two switches are uniforms, as in the lecture;
+// Glass's scene layer (a later lesson) chooses a variant at compile time instead.
+#pragma once
+
+#include <optional>
+
+#include "../../geometry/mesh.hpp"
+#include "../../pipeline/shader.hpp"
+#include "../../texture/sampler.hpp"
+
+namespace glass {
+
+struct LitTextureShader {
+  struct Varyings {
+    vec2 texture_coord;
+    vec3 transformed_normal;
+    vec3 position;
+  };
+  mat4 model{1}, view_projection{1};
+  mat3 normals{1};  // normal_matrix(model)
+  bool use_lighting = true, use_textures = true;
+  vec3 ambient_color{0.2f, 0.2f, 0.2f};
+  vec3 point_lighting_location{0, 0, 0};
+  vec3 point_lighting_color{0.8f, 0.8f, 0.8f};
+  Sampler2D sampler;
+
+  VertexOut<Varyings> vertex(const MeshVertex& in) const {
+    const vec4 position = model * vec4(in.position, 1.0f);
+    return {view_projection * position, {in.uv, normals * in.normal, vec3(position)}};
+  }
+  std::optional<vec4> fragment(const Fragment<Varyings>& f) const {
+    vec3 light_weighting(1.0f);
+    if (use_lighting) {
+      const vec3 n = glm::normalize(f.varyings.transformed_normal);
+      const vec3 l = glm::normalize(point_lighting_location - f.varyings.position);
+      light_weighting = ambient_color + point_lighting_color * std::max(glm::dot(n, l), 0.0f);
+    }
+    const vec4 fragment_color = use_textures ? texture2D(sampler, f.varyings.texture_coord) : vec4(1.0f);
+    return vec4(vec3(fragment_color) * light_weighting, fragment_color.a);
+  }
+};
+
+}  // namespace glass
