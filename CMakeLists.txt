@@ -15,6 +15,7 @@ endif()
 
 # Dependencies: Debian packages only (scripts/setup.sh installs them).
 find_package(glm REQUIRED)
+find_package(tinyobjloader REQUIRED)  # Debian's libtinyobjloader-dev: single precision
 find_package(PkgConfig REQUIRED)
 # Through pkg-config: Debian's OpenImageIO CMake config names /usr/include/opencv4.
 pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO)
@@ -26,6 +27,7 @@ target_compile_options(glass_flags INTERFACE -ffp-contract=off -fno-fast-math -W
                        $<$<BOOL:${GLASS_WERROR}>:-Werror>)
 
 add_library(glass
+  rasterizer/geometry/obj.cpp
   rasterizer/geometry/shapes.cpp
   rasterizer/pipeline/render_target.cpp
   rasterizer/pipeline/stats.cpp
@@ -38,7 +40,7 @@ add_library(glass::glass ALIAS glass)
 target_include_directories(glass PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/rasterizer)
 # The depth convention, decided once for everything that links Glass (see math.hpp).
 target_compile_definitions(glass PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE)
-target_link_libraries(glass PUBLIC glm::glm PkgConfig::OpenImageIO PRIVATE glass_flags)
+target_link_libraries(glass PUBLIC glm::glm PkgConfig::OpenImageIO PRIVATE glass_flags tinyobjloader::tinyobjloader)
 target_compile_options(glass INTERFACE -ffp-contract=off)
 
 if(GLASS_BUILD_EXAMPLES)

@@ -28,6 +28,7 @@
 
 #include "error.hpp"
 #include "geometry/mesh.hpp"
+#include "geometry/obj.hpp"
 #include "geometry/shapes.hpp"
 #include "math.hpp"
 #include "pipeline/draw.hpp"

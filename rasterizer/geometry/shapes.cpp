@@ -1,5 +1,6 @@
 #include "shapes.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -23,6 +24,7 @@ void add_face(Mesh& m, vec3 n, vec3 right, vec3 up, float h) {
 }  // namespace
 
 Mesh make_cube(float h) {
+  if (!(h > 0)) throw Error("make_cube: needs half_extent > 0; got " + std::to_string(h));
   Mesh m;
   add_face(m, {0, 0, 1}, {1, 0, 0}, {0, 1, 0}, h);    // front (+z)
   add_face(m, {1, 0, 0}, {0, 0, -1}, {0, 1, 0}, h);   // right (+x)
@@ -64,8 +66,11 @@ Mesh make_uv_sphere(int segments, int rings, float radius) {
     const double theta = pi * double(j) / rings;  // from the south pole
     for (int i = 0; i <= segments; ++i) {
       const bool pole = j == 0 || j == rings;
-      const double u = (double(i) + (pole ? 0.5 : 0.0)) / segments;
-      const double phi = 2 * pi * u;
+      // A pole vertex sits at the middle of its segment; the pole row's last column is
+      // unused by any triangle and kept at u = 1 so every u lies in [0, 1].
+      const double u = pole ? std::min(double(i) + 0.5, double(segments)) / segments : double(i) / segments;
+      // The seam column (i = segments) takes column 0's angle, so its positions are equal bit for bit.
+      const double phi = 2 * pi * (pole ? u : double(i % segments) / segments);
       const double s = pole ? 0.0 : std::sin(theta);
       const vec3 n(float(s * std::sin(phi)), float(pole ? (j == 0 ? -1.0 : 1.0) : -std::cos(theta)),
                    float(-s * std::cos(phi)));
@@ -88,7 +93,8 @@ Mesh make_uv_sphere(int segments, int rings, float radius) {
 
 Mesh make_plane(int nx, int nz, float h) {
   require(nx >= 1 && nz >= 1 && nx <= 65536 && nz <= 65536 && h > 0, "make_plane",
-          "needs 1..65536 cells per side and half_extent > 0; got " + std::to_string(nx) + " x " + std::to_string(nz));
+          "needs 1..65536 cells per side and half_extent > 0; got " + std::to_string(nx) + " x " + std::to_string(nz) +
+              ", half_extent " + std::to_string(h));
   Mesh m;
   for (int k = 0; k <= nz; ++k)
     for (int i = 0; i <= nx; ++i) {
@@ -104,8 +110,8 @@ Mesh make_plane(int nx, int nz, float h) {
 
 Mesh make_torus(float major, float minor, int segments, int sides) {
   require(major > 0 && minor > 0 && segments >= 3 && sides >= 3 && segments <= 65536 && sides <= 65536, "make_torus",
-          "needs major, minor > 0 and segments, sides in 3..65536; got " + std::to_string(segments) + ", " +
-              std::to_string(sides));
+          "needs major, minor > 0 and segments, sides in 3..65536; got major " + std::to_string(major) + ", minor " +
+              std::to_string(minor) + ", segments " + std::to_string(segments) + ", sides " + std::to_string(sides));
   Mesh m;
   const double pi = std::numbers::pi;
   for (int j = 0; j <= sides; ++j) {
