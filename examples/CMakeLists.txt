@@ -9,12 +9,16 @@ endfunction()
 glass_example(hello_texture 01_hello_texture/main.cpp)
 glass_example(photo_cube 02_photo_cube/main.cpp)
 glass_example(texture_filtering 03_texture_filtering/main.cpp)
+glass_example(shading_models 04_shading_models/main.cpp)
+glass_example(lit_texture 05_lit_texture/main.cpp)
 
 # The default showcase: every example, images into <source>/out/.
 add_custom_target(showcase
   COMMAND hello_texture ${PROJECT_SOURCE_DIR}/out
   COMMAND photo_cube ${PROJECT_SOURCE_DIR}/out
   COMMAND texture_filtering ${PROJECT_SOURCE_DIR}/out
-  DEPENDS hello_texture photo_cube texture_filtering
+  COMMAND shading_models ${PROJECT_SOURCE_DIR}/out
+  COMMAND lit_texture ${PROJECT_SOURCE_DIR}/out
+  DEPENDS hello_texture photo_cube texture_filtering shading_models lit_texture
   COMMENT "Rendering the showcase into ${PROJECT_SOURCE_DIR}/out"
   VERBATIM)
