@@ -40,6 +40,12 @@
 
 #include "test_util.hpp"
 
+// Under AddressSanitizer (the asan preset): OpenImageIO 2.4's TextureSystem::destroy
+// deletes its implementation through the base class with a sized delete, which ASan
+// reports as new-delete-type-mismatch inside the library. Turned off for this program
+// only; harmless in other builds, where nothing calls it.
+extern "C" const char* __asan_default_options() { return "new_delete_type_mismatch=0"; }
+
 namespace {
 
 using glass::vec2;
@@ -79,7 +85,7 @@ class TextureSystem : public ::testing::Test {
   }
 
   static void TearDownTestSuite() {
-    OIIO::TextureSystem::destroy(ts_);
+    OIIO::TextureSystem::destroy(ts_, /*teardown_imagecache=*/true);  // the private cache too
     delete texture_;
     delete pixels_;
     delete path_;
