@@ -105,7 +105,7 @@ DrawStats draw(RenderTarget& target, std::span<const Vertex> vertices, std::span
       if (setup != SetupResult::ok) continue;
       ++stats.triangles_rasterized;
       rasterize_halfspace(t, pixels, [&](int x, int y, const EdgeValues& e) {  // rasterize, then per fragment:
-        process_fragment(target, shader, t, x, y, e, options, depth_test, stats);  // interpolate, shade, test, write
+        process_fragment(target, shader, t, x, y, e, options, depth_test, stats);  // depth test, interpolate, shade, write
       });
     }
   }
