@@ -56,6 +56,21 @@ TEST(LoadImage, EightBitSrgbColourIsDecodedToLinear) {
   EXPECT_EQ(img.at(1, 0).g, glass::srgb_to_linear(20 / 255.0f));
 }
 
+// A normal map saved as 8-bit PNG keeps its numbers (no sRGB encoding) and loads back as data.
+TEST(SaveImage, DataImagesRoundTripThroughEightBitFiles) {
+  glass::Image normals(2, 1);
+  normals.at(0, 0) = vec4(0.5f, 0.5f, 1.0f, 1.0f);
+  normals.at(1, 0) = vec4(1.0f, 0.25f, 0.75f, 1.0f);
+  const auto p = tmp("normals8.png");
+  glass::save_image(p, normals, ColorRole::data);
+  const glass::Image back = glass::load_image(p, ColorRole::data);
+  for (int x = 0; x < 2; ++x)
+    for (int c = 0; c < 4; ++c) EXPECT_NEAR(back.at(x, 0)[c], normals.at(x, 0)[c], 0.5f / 255 + 1e-6f) << x << "," << c;
+  // Saved as colour instead, the same numbers would come back sRGB-encoded: 0.5 -> 188/255.
+  glass::save_image(p, normals, ColorRole::color);
+  EXPECT_NEAR(glass::load_image(p, ColorRole::data).at(0, 0).r, 188 / 255.0f, 1e-6f);
+}
+
 TEST(LoadImage, DataImagesAreNeverDecoded) {
   const auto p = tmp("normal8.png");
   write_raw<std::uint8_t>(p, 1, 1, 3, OIIO::TypeDesc::UINT8, {128, 128, 255}, "sRGB");

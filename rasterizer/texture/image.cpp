@@ -87,7 +87,7 @@ Image load_image(const std::filesystem::path& path, ColorRole role) {
   return image;
 }
 
-void save_image(const std::filesystem::path& path, const Image& image) {
+void save_image(const std::filesystem::path& path, const Image& image, ColorRole role) {
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
   bool eight_bit;
@@ -103,14 +103,15 @@ void save_image(const std::filesystem::path& path, const Image& image) {
   std::vector<std::uint8_t> bytes;
   if (eight_bit) {
     bytes.resize(n * 4);
+    const auto encode = role == ColorRole::color ? encode_srgb8 : encode_unorm8;
     for (std::size_t i = 0; i < n; ++i) {
       const vec4& c = image.pixels[i];
-      bytes[4 * i + 0] = encode_srgb8(c.r), bytes[4 * i + 1] = encode_srgb8(c.g), bytes[4 * i + 2] = encode_srgb8(c.b);
+      bytes[4 * i + 0] = encode(c.r), bytes[4 * i + 1] = encode(c.g), bytes[4 * i + 2] = encode(c.b);
       bytes[4 * i + 3] = encode_unorm8(c.a);
     }
   }
   OIIO::ImageSpec spec(image.width, image.height, 4, eight_bit ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
-  spec.attribute("oiio:ColorSpace", eight_bit ? "sRGB" : "Linear");
+  spec.attribute("oiio:ColorSpace", eight_bit && role == ColorRole::color ? "sRGB" : "Linear");
   spec.attribute("oiio:UnassociatedAlpha", 1);  // the pixels are straight alpha: store them as they are
 
   // The temporary keeps the extension, which tells OpenImageIO the format.

@@ -45,7 +45,9 @@ Image load_image(const std::filesystem::path& path, ColorRole role = ColorRole::
 // Saves by extension: .png, .jpg, .jpeg, .tga, .bmp as 8-bit sRGB-encoded RGBA (alpha
 // stored linear); .exr, .tif, .tiff as 32-bit linear float RGBA. Writes a
 // temporary file beside the target and renames it into place, so a failed save leaves
-// no half-written file. Throws glass::Error naming the file.
-void save_image(const std::filesystem::path& path, const Image& image);
+// no half-written file. Throws glass::Error naming the file. A data image (a normal map)
+// is stored as its numbers in 8-bit files too, not sRGB-encoded: load it back with
+// ColorRole::data.
+void save_image(const std::filesystem::path& path, const Image& image, ColorRole role = ColorRole::color);
 
 }  // namespace glass
