@@ -72,7 +72,9 @@ Mesh make_uv_sphere(int segments, int rings, float radius) {
       // The seam column (i = segments) takes column 0's angle, so its positions are equal bit for bit.
       const double phi = 2 * pi * (pole ? u : double(i % segments) / segments);
       const double s = pole ? 0.0 : std::sin(theta);
-      const vec3 n(float(s * std::sin(phi)), float(pole ? (j == 0 ? -1.0 : 1.0) : -std::cos(theta)),
+      // Longitude grows towards −x from −z: to the right seen from outside, so the texture
+      // reads the right way round (tangent along +u, w = +1).
+      const vec3 n(float(-s * std::sin(phi)), float(pole ? (j == 0 ? -1.0 : 1.0) : -std::cos(theta)),
                    float(-s * std::cos(phi)));
       const vec3 unit = glm::normalize(n);
       m.vertices.push_back({unit * radius, unit, vec2(float(u), float(double(j) / rings)), vec4(0)});
@@ -82,11 +84,11 @@ Mesh make_uv_sphere(int segments, int rings, float radius) {
   for (int j = 0; j < rings; ++j)
     for (int i = 0; i < segments; ++i) {
       if (j == 0)  // the south cap: one triangle per segment, apex at the pole
-        for (std::uint32_t k : {at(i, 0), at(i, 1), at(i + 1, 1)}) m.indices.push_back(k);
+        for (std::uint32_t k : {at(i, 0), at(i + 1, 1), at(i, 1)}) m.indices.push_back(k);
       else if (j == rings - 1)  // the north cap
-        for (std::uint32_t k : {at(i, j), at(i, j + 1), at(i + 1, j)}) m.indices.push_back(k);
+        for (std::uint32_t k : {at(i, j), at(i + 1, j), at(i, j + 1)}) m.indices.push_back(k);
       else
-        add_cell(m, at(i, j), at(i, j + 1), at(i + 1, j + 1), at(i + 1, j));
+        add_cell(m, at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
     }
   return m;
 }

@@ -16,7 +16,8 @@ Mesh make_cube(float half_extent = 1.0f);
 Mesh make_quad();
 
 // A UV sphere of `radius` about the origin: `segments` around the y axis (≥ 3), `rings`
-// from pole to pole (≥ 2). u = longitude / 2π, 0 at −z, growing towards +x;
+// from pole to pole (≥ 2). u = longitude / 2π, 0 at −z, growing towards −x (to the right
+// seen from outside, so a texture is not mirrored);
 // v = 0 at the south pole (−y), 1 at the north. The seam (u = 0 and u = 1) has two
 // columns of vertices with the same positions; each pole has one vertex per segment,
 // with u at the middle of its segment, so no triangle is degenerate.
