@@ -29,6 +29,7 @@ target_compile_options(glass_flags INTERFACE -ffp-contract=off -fno-fast-math -W
 add_library(glass
   rasterizer/geometry/obj.cpp
   rasterizer/geometry/shapes.cpp
+  rasterizer/geometry/tangents.cpp
   rasterizer/pipeline/render_target.cpp
   rasterizer/pipeline/stats.cpp
   rasterizer/texture/image.cpp
