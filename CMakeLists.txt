@@ -16,6 +16,8 @@ endif()
 # Dependencies: Debian packages only (scripts/setup.sh installs them).
 find_package(glm REQUIRED)
 find_package(tinyobjloader REQUIRED)  # Debian's libtinyobjloader-dev: single precision
+find_package(TinyGLTF REQUIRED)       # Debian's libtinygltf-dev (2.7)
+find_package(meshoptimizer REQUIRED)  # Debian's libmeshoptimizer-dev (0.18): simplification
 find_package(PkgConfig REQUIRED)
 # Through pkg-config: Debian's OpenImageIO CMake config names /usr/include/opencv4.
 pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO)
@@ -27,8 +29,12 @@ target_compile_options(glass_flags INTERFACE -ffp-contract=off -fno-fast-math -W
                        $<$<BOOL:${GLASS_WERROR}>:-Werror>)
 
 add_library(glass
+  rasterizer/geometry/bake.cpp
+  rasterizer/geometry/gltf.cpp
+  rasterizer/geometry/mikktspace.cpp
   rasterizer/geometry/obj.cpp
   rasterizer/geometry/shapes.cpp
+  rasterizer/geometry/simplify.cpp
   rasterizer/geometry/tangents.cpp
   rasterizer/pipeline/render_target.cpp
   rasterizer/pipeline/stats.cpp
@@ -41,7 +47,8 @@ add_library(glass::glass ALIAS glass)
 target_include_directories(glass PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/rasterizer)
 # The depth convention, decided once for everything that links Glass (see math.hpp).
 target_compile_definitions(glass PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE)
-target_link_libraries(glass PUBLIC glm::glm PkgConfig::OpenImageIO PRIVATE glass_flags tinyobjloader::tinyobjloader)
+target_link_libraries(glass PUBLIC glm::glm PkgConfig::OpenImageIO PRIVATE glass_flags tinyobjloader::tinyobjloader
+                      TinyGLTF::TinyGLTF meshoptimizer::meshoptimizer)
 target_compile_options(glass INTERFACE -ffp-contract=off)
 
 if(GLASS_BUILD_EXAMPLES)

@@ -11,6 +11,14 @@ glass_example(photo_cube 02_photo_cube/main.cpp)
 glass_example(texture_filtering 03_texture_filtering/main.cpp)
 glass_example(shading_models 04_shading_models/main.cpp)
 glass_example(lit_texture 05_lit_texture/main.cpp)
+foreach(example IN ITEMS 06_normal_mapping:normal_mapping 07_lod_normal_map:lod_normal_map)
+  string(REPLACE ":" ";" parts ${example})
+  list(GET parts 0 folder)
+  list(GET parts 1 name)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/main.cpp)
+    glass_example(${name} ${folder}/main.cpp)
+  endif()
+endforeach()
 
 # The default showcase: every example, images into <source>/out/.
 add_custom_target(showcase

@@ -27,9 +27,13 @@
 #pragma once
 
 #include "error.hpp"
+#include "geometry/bake.hpp"
+#include "geometry/gltf.hpp"
 #include "geometry/mesh.hpp"
+#include "geometry/mikktspace.hpp"
 #include "geometry/obj.hpp"
 #include "geometry/shapes.hpp"
+#include "geometry/simplify.hpp"
 #include "geometry/tangents.hpp"
 #include "math.hpp"
 #include "pipeline/draw.hpp"
@@ -43,6 +47,7 @@
 #include "shading/shaders/flat.hpp"
 #include "shading/shaders/gouraud.hpp"
 #include "shading/shaders/lit_texture.hpp"
+#include "shading/shaders/normal_mapped.hpp"
 #include "shading/shaders/phong.hpp"
 #include "texture/image.hpp"
 #include "texture/sampler.hpp"

@@ -4,7 +4,8 @@
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
-packages=(g++ cmake make pkg-config libglm-dev libopenimageio-dev libgtest-dev libbenchmark-dev libtinyobjloader-dev fonts-dejavu-core)
+packages=(g++ cmake make pkg-config libglm-dev libopenimageio-dev libgtest-dev libbenchmark-dev libtinyobjloader-dev libtinygltf-dev libmeshoptimizer-dev
+          fonts-dejavu-core)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,4 +1,5 @@
 #include "tangents.hpp"
+#include "mikktspace.hpp"
 
 #include <cmath>
 #include <limits>
@@ -133,6 +134,14 @@ TangentReport generate_tangents(Mesh& mesh) {
     }
   }
   return report;
+}
+
+TangentReport generate_tangents(Mesh& mesh, TangentMethod method) {
+  switch (method) {
+    case TangentMethod::lecture: return generate_tangents(mesh);
+    case TangentMethod::mikktspace: return generate_tangents_mikktspace(mesh);
+  }
+  throw Error("generate_tangents: unknown TangentMethod " + std::to_string(int(method)));
 }
 
 }  // namespace glass

@@ -90,4 +90,10 @@ struct TangentReport {
 // and mesh.indices may change, never their count).
 TangentReport generate_tangents(Mesh& mesh);
 
+// Which generator fills the tangents: the lecture's method above (the default, the teaching
+// path), or the MikkTSpace-compatible one (mikktspace.hpp), which assets baked by Blender and
+// most tools, and glTF without TANGENT attributes, assume.
+enum class TangentMethod { lecture, mikktspace };
+TangentReport generate_tangents(Mesh& mesh, TangentMethod method);
+
 }  // namespace glass
