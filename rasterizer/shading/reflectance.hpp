@@ -52,18 +52,22 @@ inline float attenuation(const PointLight& light, float d) {
   return k > 0 ? 1.0f / k : 1.0f;
 }
 
+// One light's term, before its radiance: diffuse·lambert + specular·lobe, for unit n, l, v
+// in any one space (world space in shade(), tangent space in the normal-mapping shader).
+inline vec3 reflected(const Material& m, vec3 n, vec3 l, vec3 v) {
+  float spec = 0;
+  if (m.specular_model == Specular::phong) spec = phong_specular(n, l, v, m.shininess);
+  if (m.specular_model == Specular::blinn_phong) spec = blinn_phong_specular(n, l, v, m.shininess);
+  return m.diffuse * lambert(n, l) + m.specular * spec;
+}
+
 // The colour reflected at a surface point p with normal n seen from `eye`:
-// ambient·diffuse + Σ lights (diffuse·lambert + specular·lobe)·colour·attenuation.
+// ambient·diffuse + Σ lights reflected(m, n, l, v)·colour·attenuation.
 // A point light at p itself has no direction: it contributes nothing.
 inline vec3 shade(const Lights& lights, const Material& m, vec3 p, vec3 n, vec3 eye) {
   const vec3 v = safe_normalize(eye - p, n);
   vec3 c = lights.ambient * m.diffuse;
-  const auto add = [&](vec3 l, vec3 radiance) {
-    float spec = 0;
-    if (m.specular_model == Specular::phong) spec = phong_specular(n, l, v, m.shininess);
-    if (m.specular_model == Specular::blinn_phong) spec = blinn_phong_specular(n, l, v, m.shininess);
-    c += radiance * (m.diffuse * lambert(n, l) + m.specular * spec);
-  };
+  const auto add = [&](vec3 l, vec3 radiance) { c += radiance * reflected(m, n, l, v); };
   for (const PointLight& light : lights.points) {
     const vec3 to_light = light.position - p;
     const float d = glm::length(to_light);
