@@ -1,1 +1,666 @@
-// (being written)
+#include "gltf.hpp"
+
+#include <tiny_gltf.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string_view>
+#include <utility>
+
+#include "../error.hpp"
+#include "tangents.hpp"
+
+namespace glass {
+
+namespace {
+
+using Path = std::filesystem::path;
+using glm::dmat3;
+using glm::dmat4;
+using glm::dvec3;
+
+// 'text', built by appending (GCC 12 warns falsely, -Wrestrict, on "'" + std::string(...)).
+std::string q(std::string_view text) {
+  std::string out(1, '\'');
+  out.append(text);
+  out.push_back('\'');
+  return out;
+}
+
+std::string num(std::size_t n) { return std::to_string(n); }
+std::string num(int n) { return std::to_string(n); }
+
+// tinygltf's image callback: decode nothing. A data-URI image keeps its encoded bytes
+// (tinygltf would otherwise drop them); external files and bufferView images are read by
+// Glass itself, through load_image, after parsing.
+bool keep_encoded_bytes(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
+                        const unsigned char* bytes, int size, void*) {
+  if (image->uri.empty() && image->bufferView < 0 && bytes && size > 0) image->image.assign(bytes, bytes + size);
+  image->as_is = true;
+  return true;
+}
+
+// Extensions Glass understands well enough to honour when a file requires them.
+// KHR_mesh_quantization only widens the accessor types, which the reader below decodes.
+const std::set<std::string> kSupportedRequired = {"KHR_mesh_quantization"};
+
+std::string why_unsupported(const std::string& ext) {
+  if (ext == "KHR_draco_mesh_compression") return " (Draco-compressed geometry)";
+  if (ext == "EXT_meshopt_compression") return " (meshoptimizer-compressed buffers)";
+  if (ext == "KHR_texture_basisu") return " (Basis Universal / KTX2 textures)";
+  if (ext == "EXT_texture_webp") return " (WebP textures)";
+  if (ext == "KHR_texture_transform") return " (uv transforms)";
+  return "";
+}
+
+// Percent-decoding of a relative URI (glTF's uris are RFC 3986: a space is %20).
+std::string uri_decode(const std::string& uri) {
+  std::string out;
+  for (std::size_t i = 0; i < uri.size(); ++i) {
+    const auto hex = [](char c) {
+      return c >= '0' && c <= '9'   ? c - '0'
+             : c >= 'a' && c <= 'f' ? c - 'a' + 10
+             : c >= 'A' && c <= 'F' ? c - 'A' + 10
+                                    : -1;
+    };
+    if (uri[i] == '%' && i + 2 < uri.size() && hex(uri[i + 1]) >= 0 && hex(uri[i + 2]) >= 0) {
+      out.push_back(char(hex(uri[i + 1]) * 16 + hex(uri[i + 2])));
+      i += 2;
+    } else {
+      out.push_back(uri[i]);
+    }
+  }
+  return out;
+}
+
+void add_lines(std::vector<std::string>& out, const std::string& text, const Path& path) {
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line))
+    if (!line.empty()) out.push_back(path.string() + ": " + line);
+}
+
+// glTF's images are 8-bit PNG or JPEG; a base colour texture "MUST contain 8-bit values
+// encoded with the sRGB opto-electronic transfer function", whatever the file's own colour
+// tag (a PNG's gAMA or a "Linear" tag that load_image would honour). So every image is read
+// as numbers (ColorRole::data) and the colour ones are decoded here, always (alpha never).
+Texture load_gltf_texture(const Path& file, ColorRole role) {
+  Image image = load_image(file, ColorRole::data);
+  if (role == ColorRole::color)
+    for (vec4& p : image.pixels) p = vec4(srgb_to_linear(p.r), srgb_to_linear(p.g), srgb_to_linear(p.b), p.a);
+  return Texture(image);
+}
+
+std::string trimmed(std::string s) {
+  while (!s.empty() && (s.back() == '\n' || s.back() == '\r' || s.back() == ' ')) s.pop_back();
+  std::replace(s.begin(), s.end(), '\n', ';');
+  return s;
+}
+
+// One accessor, bounds-checked once, then read element by element.
+struct View {
+  const unsigned char* data = nullptr;  // nullptr: no bufferView, every element is zero
+  std::size_t stride = 0, count = 0;
+  int components = 0, component_type = 0, component_size = 0;
+  bool normalized = false;
+
+  // Component c of element i, decoded as glTF defines normalised integers
+  // (f = c / (2^b − 1) unsigned, max(c / (2^(b−1) − 1), −1) signed).
+  double get(std::size_t i, int c) const {
+    if (!data) return 0.0;
+    const unsigned char* p = data + i * stride + std::size_t(c) * std::size_t(component_size);
+    const auto as = [p]<typename T>(T) {
+      T v;
+      std::memcpy(&v, p, sizeof v);
+      return v;
+    };
+    switch (component_type) {
+      case TINYGLTF_COMPONENT_TYPE_FLOAT:
+        return as(float());
+      case TINYGLTF_COMPONENT_TYPE_BYTE: {
+        const double v = as(std::int8_t());
+        return normalized ? std::max(v / 127.0, -1.0) : v;
+      }
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: {
+        const double v = as(std::uint8_t());
+        return normalized ? v / 255.0 : v;
+      }
+      case TINYGLTF_COMPONENT_TYPE_SHORT: {
+        const double v = as(std::int16_t());
+        return normalized ? std::max(v / 32767.0, -1.0) : v;
+      }
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+        const double v = as(std::uint16_t());
+        return normalized ? v / 65535.0 : v;
+      }
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+        return as(std::uint32_t());
+      default:
+        return 0.0;  // refused in view()
+    }
+  }
+};
+
+const char* type_name(int type) {
+  switch (type) {
+    case TINYGLTF_TYPE_SCALAR:
+      return "SCALAR";
+    case TINYGLTF_TYPE_VEC2:
+      return "VEC2";
+    case TINYGLTF_TYPE_VEC3:
+      return "VEC3";
+    case TINYGLTF_TYPE_VEC4:
+      return "VEC4";
+    default:
+      return "a matrix type";
+  }
+}
+
+class Loader {
+ public:
+  Loader(const Path& path, const tinygltf::Model& model, const GltfOptions& options, GltfModel& out)
+      : path_(path), m_(model), options_(options), out_(out) {}
+
+  void run() {
+    check_required_extensions();
+    load_materials();
+    walk_scene();
+    if (out_.meshes.empty())
+      fail(triangle_primitives_seen_ == 0 ? "no triangle primitive in the scene (points and lines are skipped)"
+                                          : "no triangles left to draw in the scene (its nodes are singular or its "
+                                            "primitives empty)");
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& what) const { throw Error(path_.string() + ": " + what); }
+  // Once each: a mesh placed by many nodes would otherwise repeat its warnings.
+  void warn(const std::string& what) {
+    std::string line = path_.string() + ": " + what;
+    if (std::find(out_.warnings.begin(), out_.warnings.end(), line) == out_.warnings.end())
+      out_.warnings.push_back(std::move(line));
+  }
+
+  void check_required_extensions() {
+    std::string unsupported;
+    for (const std::string& ext : m_.extensionsRequired) {
+      if (kSupportedRequired.count(ext)) continue;
+      if (!unsupported.empty()) unsupported += ", ";
+      unsupported += q(ext);
+      unsupported += why_unsupported(ext);
+    }
+    if (!unsupported.empty())
+      fail("extensionsRequired names " + unsupported +
+           ", which Glass does not support (it reads uncompressed buffers and PNG or JPEG images only)");
+    // Optional extensions degrade gracefully by design, but what they would change is lost.
+    for (const std::string& ext : m_.extensionsUsed)
+      if (!kSupportedRequired.count(ext)) warn("extension " + q(ext) + why_unsupported(ext) + " is ignored");
+  }
+
+  // ---- materials and textures ----
+
+  void load_materials() {
+    for (std::size_t i = 0; i < m_.materials.size(); ++i) {
+      const tinygltf::Material& src = m_.materials[i];
+      const std::string where = "material " + num(i) + (src.name.empty() ? std::string() : " " + q(src.name));
+      GltfMaterial mat;
+      mat.name = src.name;
+      const tinygltf::PbrMetallicRoughness& pbr = src.pbrMetallicRoughness;
+      if (pbr.baseColorFactor.size() != 4) fail(where + ": baseColorFactor needs 4 numbers");
+      mat.base_color_factor =
+          vec4(pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2], pbr.baseColorFactor[3]);
+      mat.metallic_factor = float(pbr.metallicFactor);
+      mat.roughness_factor = float(pbr.roughnessFactor);
+      if (src.emissiveFactor.size() == 3)
+        mat.emissive_factor = vec3(src.emissiveFactor[0], src.emissiveFactor[1], src.emissiveFactor[2]);
+      mat.alpha_mode = src.alphaMode;
+      mat.alpha_cutoff = float(src.alphaCutoff);
+      mat.double_sided = src.doubleSided;
+      mat.normal_scale = float(src.normalTexture.scale);
+      if (pbr.baseColorTexture.index >= 0)
+        mat.base_color_texture = texture(pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord, ColorRole::color,
+                                         "the baseColorTexture of " + where, mat.base_color_source);
+      if (src.normalTexture.index >= 0)
+        mat.normal_texture = texture(src.normalTexture.index, src.normalTexture.texCoord, ColorRole::data,
+                                     "the normalTexture of " + where, mat.normal_source);
+      out_.materials.push_back(std::move(mat));
+    }
+  }
+
+  Texture texture(int index, int tex_coord, ColorRole role, const std::string& what, std::string& source) {
+    if (index < 0 || std::size_t(index) >= m_.textures.size())
+      fail(what + " names texture " + num(index) + " of " + num(m_.textures.size()));
+    if (tex_coord != 0)
+      warn(what + " reads TEXCOORD_" + num(tex_coord) + "; Glass loads only TEXCOORD_0 and uses that");
+    const tinygltf::Texture& t = m_.textures[std::size_t(index)];
+    if (t.source < 0 || std::size_t(t.source) >= m_.images.size()) {
+      std::string ext;
+      for (const auto& [name, value] : t.extensions) ext += (ext.empty() ? " (its extensions: " : ", ") + name;
+      fail(what + ": texture " + num(index) + " has no image source Glass can read" + (ext.empty() ? "" : ext + ")"));
+    }
+    const auto key = std::make_pair(t.source, role);
+    if (const auto it = cache_.find(key); it != cache_.end()) {
+      source = it->second.second;
+      return it->second.first;
+    }
+    Texture loaded = load_image_source(t.source, role, what, source);
+    cache_.emplace(key, std::make_pair(loaded, source));
+    return loaded;
+  }
+
+  Texture load_image_source(int image_index, ColorRole role, const std::string& what, std::string& source) {
+    const tinygltf::Image& img = m_.images[std::size_t(image_index)];
+    const std::string image_where = "image " + num(image_index);
+    if (!img.uri.empty()) {  // an external file
+      if (img.uri.find("://") != std::string::npos)
+        fail(what + ": " + image_where + " has a remote uri " + q(img.uri) + " (only files are read)");
+      const Path file = path_.parent_path() / Path(uri_decode(img.uri));
+      source = file.string();
+      try {
+        return load_gltf_texture(file, role);
+      } catch (const Error& e) {
+        fail("cannot load texture " + q(file.string()) + " (" + image_where + ", " + what + "): " + e.what());
+      }
+    }
+    // Embedded: a data URI (bytes kept by keep_encoded_bytes) or a bufferView.
+    std::vector<unsigned char> bytes = img.image;
+    if (img.bufferView >= 0) {
+      source = image_where + " (bufferView " + num(img.bufferView) + ")";
+      const auto [data, size] = buffer_view_bytes(img.bufferView, image_where);
+      bytes.assign(data, data + size);
+    } else {
+      source = image_where + " (data URI)";
+    }
+    const char* ext = nullptr;
+    if (bytes.size() >= 8 && std::memcmp(bytes.data(), "\x89PNG\r\n\x1a\n", 8) == 0) ext = ".png";
+    if (bytes.size() >= 3 && bytes[0] == 0xFF && bytes[1] == 0xD8 && bytes[2] == 0xFF) ext = ".jpg";
+    if (!ext)
+      fail("cannot load texture " + source + " (" + what + "): not a PNG or JPEG image (mimeType " + q(img.mimeType) +
+           ", " + num(bytes.size()) + " bytes)");
+    // load_image reads files; the bytes go through a temporary file, unique to this process
+    // and call, removed again whatever happens.
+    static std::atomic<unsigned> counter{0};
+    const Path tmp = std::filesystem::temp_directory_path() /
+                     ("glass_gltf_" + std::to_string(::getpid()) + "_" + std::to_string(counter++) + ext);
+    struct Remove {
+      const Path& p;
+      ~Remove() {
+        std::error_code ec;
+        std::filesystem::remove(p, ec);
+      }
+    } remove{tmp};
+    {
+      std::ofstream f(tmp, std::ios::binary);
+      f.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+      if (!f) fail("cannot write the temporary file " + q(tmp.string()) + " for texture " + source);
+    }
+    try {
+      return load_gltf_texture(tmp, role);
+    } catch (const Error& e) {
+      fail("cannot load texture " + source + " (" + what + "): " + e.what());
+    }
+  }
+
+  // ---- buffers and accessors ----
+
+  std::pair<const unsigned char*, std::size_t> buffer_view_bytes(int index, const std::string& user) const {
+    if (index < 0 || std::size_t(index) >= m_.bufferViews.size())
+      fail(user + " names bufferView " + num(index) + " of " + num(m_.bufferViews.size()));
+    const tinygltf::BufferView& bv = m_.bufferViews[std::size_t(index)];
+    const std::string where = "bufferView " + num(index);
+    if (bv.buffer < 0 || std::size_t(bv.buffer) >= m_.buffers.size())
+      fail(where + " names buffer " + num(bv.buffer) + " of " + num(m_.buffers.size()));
+    const std::size_t size = m_.buffers[std::size_t(bv.buffer)].data.size();
+    if (bv.byteOffset > size || bv.byteLength > size - bv.byteOffset)
+      fail(where + " (bytes " + num(bv.byteOffset) + " + " + num(bv.byteLength) + ") is out of bounds of buffer " +
+           num(bv.buffer) + " (" + num(size) + " bytes)" +
+           (bv.extensions.count("EXT_meshopt_compression") ? "; it is EXT_meshopt_compression-compressed" : ""));
+    return {m_.buffers[std::size_t(bv.buffer)].data.data() + bv.byteOffset, bv.byteLength};
+  }
+
+  View view(int index, const std::string& user, std::initializer_list<int> types) const {
+    if (index < 0 || std::size_t(index) >= m_.accessors.size())
+      fail(user + " names accessor " + num(index) + " of " + num(m_.accessors.size()));
+    const tinygltf::Accessor& a = m_.accessors[std::size_t(index)];
+    const std::string where = user + " (accessor " + num(index) + ")";
+    if (a.sparse.isSparse) fail(where + " is sparse; Glass does not read sparse accessors");
+    if (std::find(types.begin(), types.end(), a.type) == types.end())
+      fail(where + " has type " + type_name(a.type) + ", not " + type_name(*types.begin()));
+    View v;
+    v.count = a.count;
+    v.components = tinygltf::GetNumComponentsInType(std::uint32_t(a.type));
+    v.component_type = a.componentType;
+    v.component_size = tinygltf::GetComponentSizeInBytes(std::uint32_t(a.componentType));
+    v.normalized = a.normalized;
+    if (v.component_size <= 0 || v.components <= 0 || a.componentType == TINYGLTF_COMPONENT_TYPE_INT ||
+        a.componentType == TINYGLTF_COMPONENT_TYPE_DOUBLE)
+      fail(where + " has component type " + num(a.componentType) + ", which glTF does not allow");
+    if (a.bufferView < 0) return v;  // all zeros
+    const auto [data, length] = buffer_view_bytes(a.bufferView, where);
+    const std::size_t element = std::size_t(v.components) * std::size_t(v.component_size);
+    const std::size_t byte_stride = m_.bufferViews[std::size_t(a.bufferView)].byteStride;
+    v.stride = byte_stride ? byte_stride : element;
+    if (v.stride < element)
+      fail(where + ": byteStride " + num(v.stride) + " is less than an element's " + num(element) + " bytes");
+    // a.byteOffset + (count − 1) · stride + element <= length, checked without overflow.
+    if (a.count > 0 && (a.byteOffset > length || length - a.byteOffset < element ||
+                        (a.count - 1) > (length - a.byteOffset - element) / v.stride))
+      fail(where + ": " + num(a.count) + " elements of " + num(element) + " bytes (stride " + num(v.stride) +
+           ") from byte " + num(a.byteOffset) + " are out of bounds of bufferView " + num(a.bufferView) + " (" +
+           num(length) + " bytes)");
+    v.data = data + a.byteOffset;
+    return v;
+  }
+
+  // ---- the scene ----
+
+  void walk_scene() {
+    if (m_.defaultScene >= 0 && std::size_t(m_.defaultScene) >= m_.scenes.size())
+      fail("scene " + num(m_.defaultScene) + " does not exist (" + num(m_.scenes.size()) + " scenes)");
+    std::vector<int> roots;
+    if (!m_.scenes.empty()) {
+      roots = m_.scenes[std::size_t(std::max(m_.defaultScene, 0))].nodes;
+    } else if (!m_.nodes.empty()) {
+      std::vector<bool> is_child(m_.nodes.size(), false);
+      for (const tinygltf::Node& n : m_.nodes)
+        for (int c : n.children)
+          if (c >= 0 && std::size_t(c) < m_.nodes.size()) is_child[std::size_t(c)] = true;
+      for (std::size_t i = 0; i < m_.nodes.size(); ++i)
+        if (!is_child[i]) roots.push_back(int(i));
+    } else {
+      for (std::size_t i = 0; i < m_.meshes.size(); ++i) add_mesh(int(i), -1, dmat4(1.0));
+      return;
+    }
+    on_path_.assign(m_.nodes.size(), false);
+    for (int r : roots) visit(r, dmat4(1.0), "the scene");
+  }
+
+  static dmat4 local_matrix(const tinygltf::Node& n) {
+    if (n.matrix.size() == 16) return glm::make_mat4(n.matrix.data());  // column-major in both
+    dmat4 m(1.0);
+    if (n.translation.size() == 3) m = glm::translate(m, dvec3(n.translation[0], n.translation[1], n.translation[2]));
+    if (n.rotation.size() == 4)  // glTF stores (x, y, z, w); glm::dquat takes (w, x, y, z)
+      m *= glm::mat4_cast(glm::normalize(glm::dquat(n.rotation[3], n.rotation[0], n.rotation[1], n.rotation[2])));
+    if (n.scale.size() == 3) m = glm::scale(m, dvec3(n.scale[0], n.scale[1], n.scale[2]));
+    return m;
+  }
+
+  void visit(int index, const dmat4& parent, const std::string& from) {
+    if (index < 0 || std::size_t(index) >= m_.nodes.size())
+      fail(from + " names node " + num(index) + " of " + num(m_.nodes.size()));
+    if (on_path_[std::size_t(index)]) fail("node " + num(index) + " is its own ancestor (the node graph has a cycle)");
+    on_path_[std::size_t(index)] = true;
+    const tinygltf::Node& n = m_.nodes[std::size_t(index)];
+    const dmat4 world = parent * local_matrix(n);
+    if (n.mesh >= 0) {
+      if (n.skin >= 0) warn("node " + num(index) + " is skinned; Glass draws its mesh in the bind pose");
+      add_mesh(n.mesh, index, world);
+    }
+    for (int c : n.children) visit(c, world, "node " + num(index));
+    on_path_[std::size_t(index)] = false;
+  }
+
+  void add_mesh(int mesh_index, int node, const dmat4& world) {
+    if (mesh_index < 0 || std::size_t(mesh_index) >= m_.meshes.size())
+      fail("node " + num(node) + " names mesh " + num(mesh_index) + " of " + num(m_.meshes.size()));
+    const tinygltf::Mesh& mesh = m_.meshes[std::size_t(mesh_index)];
+    const double det = glm::determinant(dmat3(world));
+    if (!(std::abs(det) > 0) || !std::isfinite(det)) {
+      warn("node " + num(node) + " has a singular transform (determinant " + std::to_string(det) +
+           "); its mesh is skipped");
+      return;
+    }
+    for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
+      const std::string where = "primitive " + num(p) + " of mesh " + num(mesh_index) +
+                                (mesh.name.empty() ? std::string() : " " + q(mesh.name));
+      std::optional<GltfMesh> part = primitive(mesh.primitives[p], where);
+      if (!part) continue;
+      part->name = mesh.name;
+      part->mesh_index = mesh_index;
+      part->primitive_index = int(p);
+      part->node = node;
+      bake(*part, world, det);
+      out_.meshes.push_back(std::move(*part));
+    }
+  }
+
+  // ---- one primitive, in its mesh's own space ----
+
+  std::vector<std::uint32_t> triangle_indices(const tinygltf::Primitive& prim, std::size_t vertex_count,
+                                              const std::string& where) const {
+    std::vector<std::uint32_t> list;  // the primitive's index list, as stored
+    if (prim.indices >= 0) {
+      const View v = view(prim.indices, "the indices of " + where, {TINYGLTF_TYPE_SCALAR});
+      if (v.component_type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+          v.component_type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+          v.component_type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
+        fail("the indices of " + where + " have component type " + num(v.component_type) +
+             " (u8, u16 or u32 expected)");
+      if (v.normalized) fail("the indices of " + where + " are normalized, which glTF does not allow");
+      list.resize(v.count);
+      for (std::size_t i = 0; i < v.count; ++i) {
+        const double x = v.get(i, 0);
+        if (!(x < double(vertex_count)))
+          fail(where + ": index " + std::to_string(std::uint64_t(x)) + " (element " + num(i) + ") is out of range (" +
+               num(vertex_count) + " vertices)");
+        list[i] = std::uint32_t(x);
+      }
+    } else {
+      if (vertex_count > std::numeric_limits<std::uint32_t>::max()) fail(where + ": too many vertices");
+      list.resize(vertex_count);
+      for (std::size_t i = 0; i < vertex_count; ++i) list[i] = std::uint32_t(i);
+    }
+    // glTF's topologies (Meshes, "primitive.mode"): strips p_i = {v_i, v_(i+1+i%2), v_(i+2−i%2)},
+    // fans p_i = {v_(i+1), v_(i+2), v_0}; both keep every triangle's winding.
+    std::vector<std::uint32_t> tris;
+    const std::size_t n = list.size();
+    if (prim.mode == TINYGLTF_MODE_TRIANGLES) {
+      if (n % 3 != 0) fail(where + ": " + num(n) + " indices, not a multiple of 3, for TRIANGLES");
+      tris = std::move(list);
+    } else if (prim.mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
+      for (std::size_t i = 0; i + 2 < n; ++i)
+        tris.insert(tris.end(), {list[i], list[i + 1 + i % 2], list[i + 2 - i % 2]});
+    } else {  // TRIANGLE_FAN
+      for (std::size_t i = 0; i + 2 < n; ++i) tris.insert(tris.end(), {list[i + 1], list[i + 2], list[0]});
+    }
+    return tris;
+  }
+
+  std::optional<GltfMesh> primitive(const tinygltf::Primitive& prim, const std::string& where) {
+    const int mode = prim.mode;
+    if (mode == TINYGLTF_MODE_POINTS || mode == TINYGLTF_MODE_LINE || mode == TINYGLTF_MODE_LINE_LOOP ||
+        mode == TINYGLTF_MODE_LINE_STRIP) {
+      warn(where + " draws " + (mode == TINYGLTF_MODE_POINTS ? "points" : "lines") + "; skipped");
+      return std::nullopt;
+    }
+    if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN)
+      fail(where + " has mode " + num(mode) + ", not a glTF primitive mode");
+    ++triangle_primitives_seen_;
+    if (!prim.targets.empty()) warn(where + " has morph targets; Glass draws the base shape");
+    if (prim.material >= 0 && std::size_t(prim.material) >= out_.materials.size())
+      fail(where + " names material " + num(prim.material) + " of " + num(out_.materials.size()));
+
+    const auto attribute = [&](const char* name) {
+      const auto it = prim.attributes.find(name);
+      return it == prim.attributes.end() ? -1 : it->second;
+    };
+    const int position_id = attribute("POSITION");
+    if (position_id < 0) fail(where + " has no POSITION attribute");
+    const View positions = view(position_id, "the POSITION of " + where, {TINYGLTF_TYPE_VEC3});
+    if (!positions.data && prim.extensions.count("KHR_draco_mesh_compression"))
+      fail(where +
+           " is Draco-compressed (KHR_draco_mesh_compression) without an uncompressed fallback; "
+           "Glass reads only uncompressed geometry");
+    const std::size_t n = positions.count;
+    const auto same_count = [&](const View& v, const char* name) {
+      if (v.count != n) fail(where + ": " + name + " has " + num(v.count) + " elements but POSITION has " + num(n));
+      return v;
+    };
+    const int normal_id = attribute("NORMAL"), tangent_id = attribute("TANGENT"), uv_id = attribute("TEXCOORD_0");
+    std::optional<View> normals, tangents, uvs;
+    if (normal_id >= 0) normals = same_count(view(normal_id, "the NORMAL of " + where, {TINYGLTF_TYPE_VEC3}), "NORMAL");
+    if (tangent_id >= 0)
+      tangents = same_count(view(tangent_id, "the TANGENT of " + where, {TINYGLTF_TYPE_VEC4}), "TANGENT");
+    if (uv_id >= 0) uvs = same_count(view(uv_id, "the TEXCOORD_0 of " + where, {TINYGLTF_TYPE_VEC2}), "TEXCOORD_0");
+
+    GltfMesh part;
+    part.material = prim.material;
+    part.has_normals = normals.has_value();
+    part.has_uvs = uvs.has_value();
+    part.has_tangents = tangents.has_value() && normals.has_value();
+    if (tangents && !normals) warn(where + " has TANGENT but no NORMAL; glTF says to ignore the tangents");
+
+    std::vector<MeshVertex> vertices(n, MeshVertex{vec3(0), vec3(0), vec2(0), vec4(0)});
+    std::size_t bad_normals = 0, bad_tangents = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      MeshVertex& v = vertices[i];
+      const dvec3 p(positions.get(i, 0), positions.get(i, 1), positions.get(i, 2));
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+        fail(where + ": POSITION " + num(i) + " is not finite (" + std::to_string(p.x) + ", " + std::to_string(p.y) +
+             ", " + std::to_string(p.z) + ")");
+      v.position = vec3(p);
+      if (uvs) v.uv = vec2(float(uvs->get(i, 0)), float(1.0 - uvs->get(i, 1)));  // v_glass = 1 − v_gltf
+      if (normals) {
+        const dvec3 nn(normals->get(i, 0), normals->get(i, 1), normals->get(i, 2));
+        const double len = glm::length(nn);
+        if (len > 0 && std::isfinite(len)) {
+          v.normal = vec3(nn / len);
+        } else {
+          v.normal = vec3(0, 0, 1);
+          ++bad_normals;
+        }
+      }
+      if (part.has_tangents) {
+        const dvec3 t(tangents->get(i, 0), tangents->get(i, 1), tangents->get(i, 2));
+        const double len = glm::length(t), w = tangents->get(i, 3);
+        if (len > 0 && std::isfinite(len) && std::isfinite(w))
+          v.tangent = vec4(vec3(t / len), w < 0 ? -1.0f : 1.0f);  // glTF's w, kept (see gltf.hpp)
+        else
+          ++bad_tangents;
+      }
+    }
+    if (bad_normals) warn(where + ": " + num(bad_normals) + " zero-length or non-finite normals set to (0, 0, 1)");
+    if (bad_tangents) {
+      warn(where + ": " + num(bad_tangents) + " zero-length or non-finite tangents; its TANGENTs are not used");
+      part.has_tangents = false;
+      for (MeshVertex& v : vertices) v.tangent = vec4(0);
+    }
+
+    std::vector<std::uint32_t> tris = triangle_indices(prim, n, where);
+    if (tris.empty()) {
+      warn(where + " has no triangles; skipped");
+      return std::nullopt;
+    }
+    if (normals) {
+      part.mesh.vertices = std::move(vertices);
+      part.mesh.indices = std::move(tris);
+    } else {
+      // Flat normals (glTF: "client implementations MUST calculate flat normals"): every
+      // triangle its own three vertices, with its face normal.
+      part.mesh.vertices.reserve(tris.size());
+      part.mesh.indices.reserve(tris.size());
+      for (std::size_t t = 0; t < tris.size(); t += 3) {
+        const vec3 a = vertices[tris[t]].position, b = vertices[tris[t + 1]].position,
+                   c = vertices[tris[t + 2]].position;
+        const dvec3 cr = glm::cross(dvec3(b) - dvec3(a), dvec3(c) - dvec3(a));
+        const double len = glm::length(cr);
+        const vec3 face = len > 0 && std::isfinite(len) ? vec3(cr / len) : vec3(0, 0, 1);
+        for (int k = 0; k < 3; ++k) {
+          MeshVertex v = vertices[tris[t + std::size_t(k)]];
+          v.normal = face;
+          part.mesh.indices.push_back(std::uint32_t(part.mesh.vertices.size()));
+          part.mesh.vertices.push_back(v);
+        }
+      }
+    }
+
+    const bool normal_mapped = part.material >= 0 && out_.materials[std::size_t(part.material)].normal_texture;
+    const bool generate =
+        !part.has_tangents && (options_.tangents == GltfTangents::always ||
+                               (options_.tangents == GltfTangents::if_normal_mapped && normal_mapped));
+    if (generate) {
+      if (normal_mapped && !part.has_uvs)
+        warn(where + " is normal-mapped but has no TEXCOORD_0; its tangents are built from zero uvs");
+      try {
+        generate_tangents(part.mesh, TangentMethod::mikktspace);
+      } catch (const Error& e) {
+        fail(where + ": generating MikkTSpace tangents: " + e.what());
+      }
+      part.tangents_generated = true;
+    }
+    return part;
+  }
+
+  // World space: positions by W, normals by W's inverse transpose, tangents by W (w negated
+  // and the winding reversed when W mirrors; see gltf.hpp).
+  static void bake(GltfMesh& part, const dmat4& world, double det) {
+    const dmat3 m(world);
+    const dmat3 normal_matrix = glm::transpose(glm::inverse(m));
+    const bool has_frames = part.has_tangents || part.tangents_generated;
+    part.mirrored = det < 0;
+    for (MeshVertex& v : part.mesh.vertices) {
+      v.position = vec3(world * glm::dvec4(dvec3(v.position), 1.0));
+      const dvec3 nn = normal_matrix * dvec3(v.normal);
+      const double nl = glm::length(nn);
+      v.normal = nl > 0 && std::isfinite(nl) ? vec3(nn / nl) : vec3(0, 0, 1);
+      if (has_frames) {
+        const dvec3 t = m * dvec3(vec3(v.tangent));
+        const double tl = glm::length(t);
+        if (tl > 0 && std::isfinite(tl)) v.tangent = vec4(vec3(t / tl), part.mirrored ? -v.tangent.w : v.tangent.w);
+      }
+    }
+    if (part.mirrored)
+      for (std::size_t t = 0; t + 2 < part.mesh.indices.size(); t += 3)
+        std::swap(part.mesh.indices[t + 1], part.mesh.indices[t + 2]);
+  }
+
+  const Path& path_;
+  const tinygltf::Model& m_;
+  const GltfOptions& options_;
+  GltfModel& out_;
+  std::map<std::pair<int, ColorRole>, std::pair<Texture, std::string>> cache_;  // (image, role) → texture, source
+  std::vector<bool> on_path_;
+  std::size_t triangle_primitives_seen_ = 0;
+};
+
+}  // namespace
+
+GltfModel load_gltf(const std::filesystem::path& path, const GltfOptions& options) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw Error("load_gltf: cannot open glTF file " + q(path.string()));
+  // .glb files start with the magic "glTF" (Binary glTF header), whatever their name.
+  bool binary = false;
+  {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error("load_gltf: cannot open glTF file " + q(path.string()));
+    char magic[4] = {};
+    in.read(magic, 4);
+    binary = in.gcount() == 4 && std::memcmp(magic, "glTF", 4) == 0;
+  }
+  tinygltf::TinyGLTF reader;
+  reader.SetImageLoader(&keep_encoded_bytes, nullptr);
+  tinygltf::Model model;
+  std::string err, warn;
+  const bool ok = binary ? reader.LoadBinaryFromFile(&model, &err, &warn, path.string())
+                         : reader.LoadASCIIFromFile(&model, &err, &warn, path.string());
+  if (!ok)
+    throw Error(path.string() +
+                ": tinygltf cannot load it: " + (err.empty() ? std::string("(no message)") : trimmed(err)));
+  GltfModel out;
+  add_lines(out.warnings, warn, path);
+  add_lines(out.warnings, err, path);  // on success, errors are only notes
+  Loader(path, model, options, out).run();
+  return out;
+}
+
+}  // namespace glass

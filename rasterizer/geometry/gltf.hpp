@@ -1,2 +1,145 @@
-// (being written)
+// glTF 2.0 loading (.gltf with external or data-URI buffers, and .glb), through tinygltf.
+//
+// What you get: one GltfMesh per (node, triangle primitive) of the scene, in the order a
+// depth-first walk of the scene meets them (a node's meshes before its children's, children
+// in the order listed), each an indexed triangle list ready for draw(), in world space.
+//   - The scene is the file's `scene`, else scenes[0]; with no scenes at all, every root node
+//     (a node nobody lists as a child); with no nodes either, every mesh once, untransformed.
+//   - Node transforms are baked in: each node's world matrix W = parent's W × local, the
+//     local matrix being `matrix` or T × R × S (glTF 2.0, "Transformations"). Positions go
+//     through W, normals through the inverse transpose of its upper 3×3 (then normalised),
+//     tangents through the upper 3×3 (then normalised; M t stays orthogonal to M^-T n, since
+//     (M t)·(M^-T n) = t·n).
+//   - Mirroring (det W < 0). glTF ("Meshes"): the determinant's sign decides the winding, so
+//     a mirrored node's triangles are clockwise; Glass wants counter-clockwise front faces,
+//     so the second and third index of each triangle are swapped. The mirror also reverses
+//     the handedness of the frame: with T' = M T, B' = M B, N' = M^-T N, cross(N', T') = −B'
+//     when det M < 0 (e.g. M = diag(−1, 1, 1), T = x, N = z, B = y: cross(z, −x) = −y), so
+//     tangent.w is negated. GltfMesh::mirrored says it happened. A node whose W is singular
+//     (a zero scale, often an animation's "hidden") is skipped with a warning.
+//   - Skins, morph targets, animations, cameras and lights are ignored (a warning for skins
+//     and morph targets, which would change the shape).
+//
+// Primitives. Modes TRIANGLES, TRIANGLE_STRIP and TRIANGLE_FAN (converted to triangles by
+// the spec's formulas, "Meshes", strips alternating so every triangle keeps the winding);
+// POINTS and LINES* are skipped with a warning. Indexed (u8, u16, u32 indices) or not.
+// Attributes read: POSITION, NORMAL, TANGENT, TEXCOORD_0, of any component type the
+// accessor reader knows (float; normalised or plain (u)int8/(u)int16, decoded by the spec's
+// normalised-integer equations, as KHR_mesh_quantization allows), so normalised u8/u16 uvs
+// work. Other TEXCOORD_n and COLOR_0 are ignored. An accessor without a bufferView reads as
+// zeros (as the spec says); sparse accessors are refused.
+//   - UV: glTF's (0, 0) is the top-left of the image, Glass's v = 0 the bottom (texture.hpp),
+//     so v_glass = 1 − v_gltf; u is kept. A texel keeps its place in the picture.
+//   - Tangent handedness is kept: w_glass = w_gltf (only the mirroring above negates it).
+//     Why, although v flips: glTF defines bitangent = cross(normal, tangent.xyz) × w
+//     ("Meshes") as the +Y axis of the normal texture, and +Y is "up" in the image
+//     ("Normal Texture": "+X is right and +Y is up"), i.e. towards row 0, which is
+//     DEcreasing v_gltf. So glTF's bitangent is −∂p/∂v_gltf = +∂p/∂v_glass, exactly Glass's
+//     bitangent (along +v: normal_map.hpp, tangents.hpp). The flip of v and the "up" of the
+//     image cancel; an upright, unmirrored mapping has w = +1 in both. (Had glTF's bitangent
+//     been +∂p/∂v_gltf, w would flip; it is not.) gltf_test checks it against the lecture
+//     generator run on the loaded (flipped) uvs, for both handednesses.
+//   - Missing NORMAL: glTF ("Meshes") says clients MUST compute flat normals and then ignore
+//     any TANGENT. Each triangle gets its own three vertices with its face normal (a
+//     degenerate triangle gets (0, 0, 1)); has_normals is false.
+//   - Missing TEXCOORD_0: uvs are (0, 0), has_uvs is false.
+//   - Missing TANGENT (or ignored, or with a zero-length or non-finite tangent, which warns):
+//     generate_tangents(mesh, TangentMethod::mikktspace) in the mesh's own space, before the
+//     node transform (glTF: "clients SHOULD calculate tangents using default MikkTSpace
+//     algorithms"), when GltfOptions::tangents says so: by default only for a primitive
+//     whose material has a normal texture (the only use glTF gives them); otherwise tangents
+//     stay zero (mesh.hpp). tangents_generated says which. Generation may split vertices.
+//   - Normals and tangents from the file are normalised; a zero-length or non-finite normal
+//     becomes (0, 0, 1) with a warning. tangent.w is taken as its sign (0 counts as +1).
+//
+// Materials (GltfModel::materials, in file order; GltfMesh::material indexes them, −1 = none,
+// which glTF renders as the default material: white, metallic 1, roughness 1):
+//   - base_color_factor: linear RGBA, as glTF defines it (no conversion).
+//   - base_color_texture: sRGB-decoded to linear, always, as glTF requires ("MUST contain
+//     8-bit values encoded with the sRGB transfer function"): read as numbers and decoded
+//     with srgb_to_linear, not through ColorRole::color, which would believe a PNG tagged
+//     linear (gAMA). Alpha is linear.
+//   - normal_texture: numbers (ColorRole::data, never sRGB-decoded), with normal_scale;
+//     glTF's normal maps use the OpenGL convention (+Y up), NormalMapConvention::opengl.
+//   - metallic, roughness, emissive, alpha mode, double-sided: recorded, not used by Glass.
+//     metallicRoughness, occlusion and emissive textures are not loaded.
+//   Textures are Glass Textures (v = 0 at the bottom), loaded once per (image, role) through
+//   load_image (OpenImageIO): external files relative to the .gltf (with %XX decoded);
+//   data-URI and bufferView images (PNG or JPEG, told by their first bytes) through a
+//   temporary file in temp_directory_path(), removed after reading.
+//   tinygltf decodes no image (a custom image loader keeps the encoded bytes). Samplers
+//   (wrap, filter) are not read. A texture read through TEXCOORD_n with n > 0 warns (only
+//   TEXCOORD_0 is loaded).
+//
+// Errors (glass::Error, each starting with the file's name, then what and where, as
+// `primitive 0 of mesh 'm'` or `accessor 3`): a missing file; what tinygltf cannot parse
+// (its message); an extensionsRequired entry Glass does not support (named, with a word on
+// the Draco, meshopt and Basis Universal compressions); a Draco-compressed primitive without
+// an uncompressed fallback; an accessor, buffer view or index out of its bounds or of the
+// wrong type; sparse accessors; NaN or infinite positions; a missing or unreadable texture
+// (naming the texture's file or source and the glTF file); a node graph with a cycle; and a
+// scene with no triangle primitive at all. What is skipped or ignored goes into warnings
+// (each once), among them every extensionsUsed entry Glass ignores. A .glb is told by its
+// magic "glTF", whatever the file's name.
 #pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "../texture/texture.hpp"
+#include "mesh.hpp"
+
+namespace glass {
+
+// When a primitive without (usable) TANGENTs gets MikkTSpace tangents.
+enum class GltfTangents {
+  if_normal_mapped,  // its material has a normal texture (glTF's reading; the default)
+  always,            // every triangle primitive
+  never,             // none: tangents stay zero
+};
+
+struct GltfOptions {
+  GltfTangents tangents = GltfTangents::if_normal_mapped;
+};
+
+struct GltfMaterial {
+  std::string name;
+  vec4 base_color_factor{1.0f};               // linear RGBA, multiplies the texture
+  std::optional<Texture> base_color_texture;  // linear (decoded from sRGB)
+  std::optional<Texture> normal_texture;      // data, OpenGL convention (+Y up)
+  float normal_scale = 1.0f;                  // scales the decoded normal's x and y (glTF's normalTexture.scale)
+  float metallic_factor = 1.0f;               // recorded, unused
+  float roughness_factor = 1.0f;              // recorded, unused
+  vec3 emissive_factor{0.0f};                 // recorded, unused
+  std::string alpha_mode = "OPAQUE";          // OPAQUE, MASK or BLEND; recorded, unused
+  float alpha_cutoff = 0.5f;
+  bool double_sided = false;
+  // Where each texture came from (a file path, or e.g. "image 0 (data URI)"), for messages.
+  std::string base_color_source, normal_source;
+};
+
+struct GltfMesh {
+  Mesh mesh;                        // world space, counter-clockwise front faces
+  std::string name;                 // the glTF mesh's name ("" if none)
+  int mesh_index = -1;              // into the file's meshes
+  int primitive_index = -1;         // into that mesh's primitives
+  int node = -1;                    // the node that placed it; −1 when there was no node
+  int material = -1;                // into GltfModel::materials; −1 = glTF's default material
+  bool has_normals = false;         // NORMAL was read (otherwise flat normals were computed)
+  bool has_uvs = false;             // TEXCOORD_0 was read (otherwise uvs are 0)
+  bool has_tangents = false;        // TANGENT was read and used
+  bool tangents_generated = false;  // generate_tangents(…, mikktspace) filled them
+  bool mirrored = false;            // det of the node's world matrix < 0: winding and w flipped
+};
+
+struct GltfModel {
+  std::vector<GltfMesh> meshes;         // never empty
+  std::vector<GltfMaterial> materials;  // in file order
+  std::vector<std::string> warnings;    // tinygltf's and the loader's, each naming the file
+};
+
+GltfModel load_gltf(const std::filesystem::path& path, const GltfOptions& options = {});
+
+}  // namespace glass
