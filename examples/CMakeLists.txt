@@ -27,6 +27,7 @@ add_custom_target(showcase
   COMMAND texture_filtering ${PROJECT_SOURCE_DIR}/out
   COMMAND shading_models ${PROJECT_SOURCE_DIR}/out
   COMMAND lit_texture ${PROJECT_SOURCE_DIR}/out
-  DEPENDS hello_texture photo_cube texture_filtering shading_models lit_texture
+  COMMAND normal_mapping ${PROJECT_SOURCE_DIR}/out
+  DEPENDS hello_texture photo_cube texture_filtering shading_models lit_texture normal_mapping
   COMMENT "Rendering the showcase into ${PROJECT_SOURCE_DIR}/out"
   VERBATIM)

@@ -49,6 +49,7 @@
 #include "shading/shaders/lit_texture.hpp"
 #include "shading/shaders/normal_mapped.hpp"
 #include "shading/shaders/phong.hpp"
+#include "shading/shaders/tangent_frame_debug.hpp"
 #include "texture/image.hpp"
 #include "texture/sampler.hpp"
 #include "texture/texture.hpp"
