@@ -28,6 +28,7 @@ add_custom_target(showcase
   COMMAND shading_models ${PROJECT_SOURCE_DIR}/out
   COMMAND lit_texture ${PROJECT_SOURCE_DIR}/out
   COMMAND normal_mapping ${PROJECT_SOURCE_DIR}/out
-  DEPENDS hello_texture photo_cube texture_filtering shading_models lit_texture normal_mapping
+  COMMAND lod_normal_map ${PROJECT_SOURCE_DIR}/out
+  DEPENDS hello_texture photo_cube texture_filtering shading_models lit_texture normal_mapping lod_normal_map
   COMMENT "Rendering the showcase into ${PROJECT_SOURCE_DIR}/out"
   VERBATIM)
