@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace glass {
 
@@ -19,6 +20,15 @@ class Error : public std::runtime_error {
 };
 
 namespace detail {
+// 'text', for messages that name a file or a key. Built by appending: GCC 12 warns falsely
+// (-Wrestrict) on "'" + std::string(...).
+inline std::string in_quotes(std::string_view text) {
+  std::string out(1, '\'');
+  out.append(text);
+  out.push_back('\'');
+  return out;
+}
+
 [[noreturn]] inline void check_failed(const char* condition, const std::string& values, const char* file, int line) {
   std::fprintf(stderr, "%s:%d: GLASS_DCHECK(%s) failed: %s\n", file, line, condition, values.c_str());
   std::abort();

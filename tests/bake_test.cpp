@@ -203,15 +203,7 @@ TEST(Bake, IsDeterministic) {
   EXPECT_EQ(std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(vec4)), 0);
 }
 
-template <class F>
-std::string error_of(F f) {
-  try {
-    f();
-  } catch (const glass::Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using glass::testing::error_of;
 
 TEST(Bake, RefusesBadInputWithTheValues) {
   const Mesh high = layer(1.0f, 0.0f, vec3(0, 1, 0)), low = low_quad();

@@ -2,11 +2,7 @@
 // frames, its agreement with the lecture method on smooth meshes, mirrored uv islands, per-corner
 // agreement with the reference implementation's output (tables below), every degenerate case,
 // and determinism.
-#include <geometry/mikktspace.hpp>  // not (yet) in glass.hpp
-#include <geometry/shapes.hpp>
 
-#include <error.hpp>
-#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
@@ -17,6 +13,8 @@
 #include <tuple>
 #include <utility>
 #include <vector>
+
+#include "test_util.hpp"
 
 namespace {
 
@@ -29,26 +27,8 @@ using glass::vec4;
 
 constexpr double kPi = 3.14159265358979323846;
 
-bool finite(vec4 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w); }
 
-// What generate_tangents_mikktspace promises for every vertex: finite, unit, orthogonal to the
-// (usable) normal, w = ±1, and a unit bitangent orthogonal to both.
-::testing::AssertionResult well_formed_frames(const Mesh& m) {
-  for (std::size_t i = 0; i < m.vertices.size(); ++i) {
-    const MeshVertex& v = m.vertices[i];
-    const vec3 t(v.tangent), n = glass::unit_normal(v.normal), b = glass::bitangent(v.normal, v.tangent);
-    if (!finite(v.tangent)) return ::testing::AssertionFailure() << "vertex " << i << " tangent not finite";
-    if (std::abs(glm::length(t) - 1.0f) > 1e-6f)
-      return ::testing::AssertionFailure() << "vertex " << i << " tangent length " << glm::length(t);
-    if (std::abs(glm::dot(t, n)) > 1e-6f)
-      return ::testing::AssertionFailure() << "vertex " << i << " tangent·normal " << glm::dot(t, n);
-    if (v.tangent.w != 1.0f && v.tangent.w != -1.0f)
-      return ::testing::AssertionFailure() << "vertex " << i << " w " << v.tangent.w;
-    if (std::abs(glm::length(b) - 1.0f) > 1e-6f || std::abs(glm::dot(b, t)) > 1e-6f || std::abs(glm::dot(b, n)) > 1e-6f)
-      return ::testing::AssertionFailure() << "vertex " << i << " bitangent not orthonormal";
-  }
-  return ::testing::AssertionSuccess();
-}
+using glass::testing::well_formed_frames;
 
 void expect_counts(const TangentReport& r, std::size_t degenerate, std::size_t fallback, std::size_t split) {
   EXPECT_EQ(r.degenerate_triangles, degenerate);

@@ -201,15 +201,7 @@ TEST(RecomputeNormals, MatchesTheSphereAndSharesSeamNormals) {
   EXPECT_EQ(lonely.vertices[0].normal, vec3(0, 0, 1));  // the quad faces +z
 }
 
-template <class F>
-std::string error_of(F f) {
-  try {
-    f();
-  } catch (const glass::Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using glass::testing::error_of;
 
 TEST(Simplify, RefusesBadInputWithTheValues) {
   Mesh m = glass::make_quad();

@@ -20,24 +20,7 @@ using glass::vec4;
 
 bool finite(vec4 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w); }
 
-// What generate_tangents promises for every vertex: finite, unit, orthogonal to the (usable)
-// normal, w = ±1, and a unit bitangent orthogonal to both.
-::testing::AssertionResult well_formed_frames(const Mesh& m) {
-  for (std::size_t i = 0; i < m.vertices.size(); ++i) {
-    const MeshVertex& v = m.vertices[i];
-    const vec3 t(v.tangent), n = glass::unit_normal(v.normal), b = glass::bitangent(v.normal, v.tangent);
-    if (!finite(v.tangent)) return ::testing::AssertionFailure() << "vertex " << i << " tangent not finite";
-    if (std::abs(glm::length(t) - 1.0f) > 1e-6f)
-      return ::testing::AssertionFailure() << "vertex " << i << " tangent length " << glm::length(t);
-    if (std::abs(glm::dot(t, n)) > 1e-6f)
-      return ::testing::AssertionFailure() << "vertex " << i << " tangent·normal " << glm::dot(t, n);
-    if (v.tangent.w != 1.0f && v.tangent.w != -1.0f)
-      return ::testing::AssertionFailure() << "vertex " << i << " w " << v.tangent.w;
-    if (std::abs(glm::length(b) - 1.0f) > 1e-6f || std::abs(glm::dot(b, t)) > 1e-6f || std::abs(glm::dot(b, n)) > 1e-6f)
-      return ::testing::AssertionFailure() << "vertex " << i << " bitangent not orthonormal";
-  }
-  return ::testing::AssertionSuccess();
-}
+using glass::testing::well_formed_frames;
 
 // Appends a triangle with its own three vertices.
 void add_triangle(Mesh& m, const vec3 (&p)[3], const vec2 (&uv)[3], const vec3 (&n)[3]) {

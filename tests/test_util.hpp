@@ -64,4 +64,35 @@ inline ::testing::AssertionResult all_finite(const RenderTarget& target) {
   return ::testing::AssertionSuccess();
 }
 
+// What both tangent generators promise for every vertex: a finite, unit tangent orthogonal to the
+// (usable) normal, w = ±1, and a unit bitangent orthogonal to both (to 1e-6).
+inline ::testing::AssertionResult well_formed_frames(const Mesh& m) {
+  for (std::size_t i = 0; i < m.vertices.size(); ++i) {
+    const MeshVertex& v = m.vertices[i];
+    const vec3 t(v.tangent), n = unit_normal(v.normal), b = bitangent(v.normal, v.tangent);
+    if (!std::isfinite(v.tangent.x) || !std::isfinite(v.tangent.y) || !std::isfinite(v.tangent.z) || !std::isfinite(v.tangent.w))
+      return ::testing::AssertionFailure() << "vertex " << i << " tangent not finite";
+    if (std::abs(glm::length(t) - 1.0f) > 1e-6f)
+      return ::testing::AssertionFailure() << "vertex " << i << " tangent length " << glm::length(t);
+    if (std::abs(glm::dot(t, n)) > 1e-6f)
+      return ::testing::AssertionFailure() << "vertex " << i << " tangent·normal " << glm::dot(t, n);
+    if (v.tangent.w != 1.0f && v.tangent.w != -1.0f)
+      return ::testing::AssertionFailure() << "vertex " << i << " w " << v.tangent.w;
+    if (std::abs(glm::length(b) - 1.0f) > 1e-6f || std::abs(glm::dot(b, t)) > 1e-6f || std::abs(glm::dot(b, n)) > 1e-6f)
+      return ::testing::AssertionFailure() << "vertex " << i << " bitangent not orthonormal";
+  }
+  return ::testing::AssertionSuccess();
+}
+
+// The message of the glass::Error that f() throws, or "(no error)".
+template <class F>
+std::string error_of(F f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
 }  // namespace glass::testing

@@ -210,16 +210,6 @@ class Bvh {
 
 double cross2(glm::dvec2 a, glm::dvec2 b) { return a.x * b.y - a.y * b.x; }
 
-// The frame WorldSpaceNormalMapShader builds per fragment (normal_mapped.hpp's tangent_frame).
-mat3 frame(vec3 n, vec3 t, float w) {
-  const vec3 normal = unit_normal(n);
-  const vec3 along = t - normal * glm::dot(normal, t);
-  const float len = glm::length(along);
-  const bool usable = std::isfinite(len) && len > kTangentEpsilon * glm::length(t);
-  const vec3 tangent = usable ? along / len : orthonormal_tangent_from_normal(normal);
-  return mat3(tangent, glm::cross(normal, tangent) * (w < 0 ? -1.0f : 1.0f), normal);
-}
-
 enum Mark : std::uint8_t { kBackground = 0, kCovered = 1, kPadded = 2 };
 
 }  // namespace
@@ -271,7 +261,7 @@ Image bake_normal_map(const Mesh& high, const Mesh& low, int size, BakeOptions o
         const float b0 = float(w0), b1 = float(w1), b2 = float(w2);
         const vec3 position = b0 * v[0]->position + b1 * v[1]->position + b2 * v[2]->position;
         const vec4 tangent = b0 * v[0]->tangent + b1 * v[1]->tangent + b2 * v[2]->tangent;
-        const mat3 tbn = frame(b0 * v[0]->normal + b1 * v[1]->normal + b2 * v[2]->normal, vec3(tangent), tangent.w);
+        const mat3 tbn = tangent_frame(b0 * v[0]->normal + b1 * v[1]->normal + b2 * v[2]->normal, vec3(tangent), tangent.w);
         const std::optional<Bvh::Hit> hit = bvh.nearest(position, tbn[2], options.max_distance);
         if (!hit) {
           ++report.misses;

@@ -30,13 +30,7 @@ using glm::dmat3;
 using glm::dmat4;
 using glm::dvec3;
 
-// 'text', built by appending (GCC 12 warns falsely, -Wrestrict, on "'" + std::string(...)).
-std::string q(std::string_view text) {
-  std::string out(1, '\'');
-  out.append(text);
-  out.push_back('\'');
-  return out;
-}
+using detail::in_quotes;
 
 std::string num(std::size_t n) { return std::to_string(n); }
 std::string num(int n) { return std::to_string(n); }
@@ -196,7 +190,7 @@ class Loader {
     for (const std::string& ext : m_.extensionsRequired) {
       if (kSupportedRequired.count(ext)) continue;
       if (!unsupported.empty()) unsupported += ", ";
-      unsupported += q(ext);
+      unsupported += in_quotes(ext);
       unsupported += why_unsupported(ext);
     }
     if (!unsupported.empty())
@@ -204,7 +198,7 @@ class Loader {
            ", which Glass does not support (it reads uncompressed buffers and PNG or JPEG images only)");
     // Optional extensions degrade gracefully by design, but what they would change is lost.
     for (const std::string& ext : m_.extensionsUsed)
-      if (!kSupportedRequired.count(ext)) warn("extension " + q(ext) + why_unsupported(ext) + " is ignored");
+      if (!kSupportedRequired.count(ext)) warn("extension " + in_quotes(ext) + why_unsupported(ext) + " is ignored");
   }
 
   // ---- materials and textures ----
@@ -212,7 +206,7 @@ class Loader {
   void load_materials() {
     for (std::size_t i = 0; i < m_.materials.size(); ++i) {
       const tinygltf::Material& src = m_.materials[i];
-      const std::string where = "material " + num(i) + (src.name.empty() ? std::string() : " " + q(src.name));
+      const std::string where = "material " + num(i) + (src.name.empty() ? std::string() : " " + in_quotes(src.name));
       GltfMaterial mat;
       mat.name = src.name;
       const tinygltf::PbrMetallicRoughness& pbr = src.pbrMetallicRoughness;
@@ -263,13 +257,13 @@ class Loader {
     const std::string image_where = "image " + num(image_index);
     if (!img.uri.empty()) {  // an external file
       if (img.uri.find("://") != std::string::npos)
-        fail(what + ": " + image_where + " has a remote uri " + q(img.uri) + " (only files are read)");
+        fail(what + ": " + image_where + " has a remote uri " + in_quotes(img.uri) + " (only files are read)");
       const Path file = path_.parent_path() / Path(uri_decode(img.uri));
       source = file.string();
       try {
         return load_gltf_texture(file, role);
       } catch (const Error& e) {
-        fail("cannot load texture " + q(file.string()) + " (" + image_where + ", " + what + "): " + e.what());
+        fail("cannot load texture " + in_quotes(file.string()) + " (" + image_where + ", " + what + "): " + e.what());
       }
     }
     // Embedded: a data URI (bytes kept by keep_encoded_bytes) or a bufferView.
@@ -285,7 +279,7 @@ class Loader {
     if (bytes.size() >= 8 && std::memcmp(bytes.data(), "\x89PNG\r\n\x1a\n", 8) == 0) ext = ".png";
     if (bytes.size() >= 3 && bytes[0] == 0xFF && bytes[1] == 0xD8 && bytes[2] == 0xFF) ext = ".jpg";
     if (!ext)
-      fail("cannot load texture " + source + " (" + what + "): not a PNG or JPEG image (mimeType " + q(img.mimeType) +
+      fail("cannot load texture " + source + " (" + what + "): not a PNG or JPEG image (mimeType " + in_quotes(img.mimeType) +
            ", " + num(bytes.size()) + " bytes)");
     // load_image reads files; the bytes go through a temporary file, unique to this process
     // and call, removed again whatever happens.
@@ -302,7 +296,7 @@ class Loader {
     {
       std::ofstream f(tmp, std::ios::binary);
       f.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
-      if (!f) fail("cannot write the temporary file " + q(tmp.string()) + " for texture " + source);
+      if (!f) fail("cannot write the temporary file " + in_quotes(tmp.string()) + " for texture " + source);
     }
     try {
       return load_gltf_texture(tmp, role);
@@ -422,7 +416,7 @@ class Loader {
     }
     for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
       const std::string where = "primitive " + num(p) + " of mesh " + num(mesh_index) +
-                                (mesh.name.empty() ? std::string() : " " + q(mesh.name));
+                                (mesh.name.empty() ? std::string() : " " + in_quotes(mesh.name));
       std::optional<GltfMesh> part = primitive(mesh.primitives[p], where);
       if (!part) continue;
       part->name = mesh.name;
@@ -637,12 +631,12 @@ class Loader {
 
 GltfModel load_gltf(const std::filesystem::path& path, const GltfOptions& options) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw Error("load_gltf: cannot open glTF file " + q(path.string()));
+  if (!std::filesystem::is_regular_file(path, ec)) throw Error("load_gltf: cannot open glTF file " + in_quotes(path.string()));
   // .glb files start with the magic "glTF" (Binary glTF header), whatever their name.
   bool binary = false;
   {
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw Error("load_gltf: cannot open glTF file " + q(path.string()));
+    if (!in) throw Error("load_gltf: cannot open glTF file " + in_quotes(path.string()));
     char magic[4] = {};
     in.read(magic, 4);
     binary = in.gcount() == 4 && std::memcmp(magic, "glTF", 4) == 0;

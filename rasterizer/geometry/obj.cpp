@@ -20,13 +20,7 @@ namespace {
 using Path = std::filesystem::path;
 using glm::dvec3;
 
-// 'text', built by appending (GCC 12 warns falsely, -Wrestrict, on "'" + std::string(...)).
-std::string q(std::string_view text) {
-  std::string out(1, '\'');
-  out.append(text);
-  out.push_back('\'');
-  return out;
-}
+using detail::in_quotes;
 
 std::vector<std::string_view> split(std::string_view line) {
   std::vector<std::string_view> tokens;
@@ -92,7 +86,7 @@ class Scanner {
         fail_unless(t.size() >= 2, "usemtl names no material");
         usemtl.emplace_back(line_, std::string(t[1]));
       } else if (key == "l" || key == "p") {
-        scan_.warnings.push_back(where() + ": " + q(key) + " (lines and points) skipped");
+        scan_.warnings.push_back(where() + ": " + in_quotes(key) + " (lines and points) skipped");
       }
     }
     for (const auto& [line_no, name] : usemtl)
@@ -117,8 +111,8 @@ class Scanner {
       const std::string_view s = t[i].starts_with('+') ? t[i].substr(1) : t[i];
       const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), x);
       fail_unless(!s.empty() && ec == std::errc() && end == s.data() + s.size(),
-                  q(t[i]) + " is not a number");
-      fail_unless(std::isfinite(x), q(t[i]) + " is not finite");
+                  in_quotes(t[i]) + " is not a number");
+      fail_unless(std::isfinite(x), in_quotes(t[i]) + " is not finite");
       out.push_back(x);
     }
     return out;
@@ -133,21 +127,21 @@ class Scanner {
       const std::size_t slash = std::min(c.find('/', start), c.size());
       const std::string_view field = c.substr(start, slash - start);
       if (field.empty()) {
-        fail_unless(k == 1 && slash < c.size(), "bad face corner " + q(c));  // only v//vn
+        fail_unless(k == 1 && slash < c.size(), "bad face corner " + in_quotes(c));  // only v//vn
       } else {
         int i = 0;
         const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), i);
-        fail_unless(ec == std::errc() && end == field.data() + field.size(), "bad face corner " + q(c));
-        fail_unless(i != 0, "face index 0 in " + q(c) + " (OBJ counts from 1)");
+        fail_unless(ec == std::errc() && end == field.data() + field.size(), "bad face corner " + in_quotes(c));
+        fail_unless(i != 0, "face index 0 in " + in_quotes(c) + " (OBJ counts from 1)");
         const long long resolved = i > 0 ? i - 1LL : counts[k] + static_cast<long long>(i);
         fail_unless(resolved >= 0 && resolved < counts[k], std::string(names[k]) + " index " + std::to_string(i) +
-                                                               " out of range in " + q(c) + " (" +
+                                                               " out of range in " + in_quotes(c) + " (" +
                                                                std::to_string(counts[k]) + " so far)");
       }
       if (slash >= c.size()) return;
       start = slash + 1;
     }
-    fail_unless(false, "bad face corner " + q(c));
+    fail_unless(false, "bad face corner " + in_quotes(c));
   }
 
   // Like tinyobjloader: the first of the named files that opens, relative to the OBJ's folder.

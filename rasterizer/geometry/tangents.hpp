@@ -79,6 +79,15 @@ std::optional<vec4> orthonormalize(vec3 n, vec3 t, vec3 b);
 // B from a stored tangent: cross(unit_normal(n), tangent.xyz) · tangent.w.
 vec3 bitangent(vec3 n, vec4 tangent);
 
+// The orthonormal frame a shader rebuilds from an interpolated (unnormalised) normal n, tangent t
+// and handedness w, as the columns T, B, N of a mat3 (TBN: tangent space to the space n and t are
+// in; its transpose goes back):
+//   N = unit_normal(n);  T = normalize(t − N(N·t)), or orthonormal_tangent_from_normal(N) when t
+//   has no usable part orthogonal to N (kTangentEpsilon, or t zero);  B = cross(N, T) · (w < 0 ? −1 : +1).
+// The normal-mapping shaders call it per vertex or per fragment; the baker (bake.hpp) uses the
+// same frame, so a baked map reads back as it was baked.
+mat3 tangent_frame(vec3 n, vec3 t, float w);
+
 struct TangentReport {
   std::size_t degenerate_triangles = 0;  // triangles that contributed nothing
   std::size_t fallback_vertices = 0;     // vertices given the frame from their normal alone

@@ -12,7 +12,7 @@
 // not the same as expressing an interpolated vector in the per-pixel frame, and they differ
 // (tests/normal_mapping_test.cpp measures both).
 //
-// The frame, at a vertex (tangent_frame below), from a MeshVertex with generated tangents
+// The frame, at a vertex (tangent_frame, geometry/tangents.hpp), from a MeshVertex with generated tangents
 // (geometry/tangents.hpp):
 //   N = normalize(normals · normal)                          the normal matrix, as PhongShader
 //   T = mat3(model) · tangent.xyz, Gram-Schmidt against N:   T ← normalize(T − N(N·T))
@@ -47,17 +47,6 @@
 #include "../reflectance.hpp"
 
 namespace glass {
-
-// The orthonormal frame (columns T, B, N) described above, from an (unnormalised) normal n,
-// tangent t and handedness w (w < 0: B = −cross(N, T); anything else, +cross(N, T)).
-inline mat3 tangent_frame(vec3 n, vec3 t, float w) {
-  const vec3 normal = unit_normal(n);
-  const vec3 along = t - normal * glm::dot(normal, t);
-  const float len = glm::length(along);
-  const bool usable = std::isfinite(len) && len > kTangentEpsilon * glm::length(t);
-  const vec3 tangent = usable ? along / len : orthonormal_tangent_from_normal(normal);
-  return mat3(tangent, glm::cross(normal, tangent) * (w < 0 ? -1.0f : 1.0f), normal);
-}
 
 namespace detail {
 

@@ -3,7 +3,7 @@
 // convention shows at a glance (the normal-mapping lesson's debug views).
 //
 // The frame is interpolated and rebuilt per fragment exactly as WorldSpaceNormalMapShader does
-// it (normal_mapped.hpp's tangent_frame): N = normalize(normals · normal), T = mat3(model) ·
+// it (tangents.hpp's tangent_frame): N = normalize(normals · normal), T = mat3(model) ·
 // tangent.xyz re-orthogonalised against N (Gram-Schmidt), B = cross(N, T) · w, with
 // w = tangent.w · sign(det mat3(model)). So the picture shows what a normal-mapping shader sees.
 //
