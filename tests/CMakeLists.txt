@@ -17,7 +17,9 @@ foreach(test IN ITEMS
     render_target_test image_test sampler_test mipmap_test texture_system_test hello_texture_test photo_cube_test
     texture_filtering_test shapes_test obj_test camera_test reflectance_test shaders_test shading_models_test
     lit_texture_test normal_map_test tangents_test mikktspace_test gltf_test normal_mapping_test
-    normal_mapping_example_test simplify_test bake_test lod_normal_map_test)
+    normal_mapping_example_test simplify_test bake_test lod_normal_map_test
+    stability_geometry_test stability_depth_test property_test stability_shading_test stability_texture_test
+    stability_tangents_test bad_input_test)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${test}.cpp)
     glass_test(${test})
   endif()

@@ -1,6 +1,6 @@
 // rasterizer/geometry/tangents: the lecture's tangent frames (tangents.hpp), step by step, then
 // whole meshes, mirrored uv islands, every degenerate case, and determinism.
-#include <geometry/tangents.hpp>  // not (yet) in glass.hpp
+#include <geometry/tangents.hpp>
 
 #include <cmath>
 #include <cstring>
