@@ -1,6 +1,20 @@
 #!/usr/bin/env bash
-# Quick start, command 2: set up, build, and run the whole test suite.
+# Quick start, command 2: set up, build, and run the whole test suite:
+#   1. the tests, Release build (ctest --preset release);
+#   2. Debug equals Release: the golden scenes rendered by a Debug (-O0) build, byte for byte
+#      the Release renders (scripts/debug_equals_release.sh);
+#   3. the tests again under AddressSanitizer + UndefinedBehaviorSanitizer (the asan preset);
+#   4. each libFuzzer target for a bounded time (scripts/fuzz.sh; clang).
+# `bash scripts/test.sh --quick` runs step 1 only (the edit-compile-test loop).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 bash scripts/setup.sh
+echo "== 1/4 tests (Release)"
 ctest --preset release
+[ "${1:-}" = "--quick" ] && exit 0
+echo "== 2/4 Debug equals Release"
+bash scripts/debug_equals_release.sh
+echo "== 3/4 tests under AddressSanitizer + UBSan"
+cmake --workflow --preset asan
+echo "== 4/4 fuzzing"
+if [ -f scripts/fuzz.sh ]; then bash scripts/fuzz.sh "${GLASS_FUZZ_SECONDS:-45}"; else echo "(no fuzzers yet)"; fi
