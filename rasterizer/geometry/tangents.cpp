@@ -1,6 +1,7 @@
 #include "tangents.hpp"
 #include "mikktspace.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -13,13 +14,17 @@ namespace {
 
 bool finite(vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
-// v / |v|, or nullopt when v is zero-length or anything is not finite.
+// v / |v|, or nullopt when v has no direction: zero, denormal (every component under 1e-30), or
+// anything not finite. Where |v|² under- or overflows float (|v| outside about [1e-19, 1e19]), v
+// is scaled by its largest component first, so a tiny or huge vector still normalises to unit length.
 std::optional<vec3> normalized(vec3 v) {
+  if (!finite(v)) return std::nullopt;
   const float length = glm::length(v);
-  if (!(length > 0) || !std::isfinite(length) || !finite(v)) return std::nullopt;
-  const vec3 u = v / length;
-  if (!finite(u)) return std::nullopt;
-  return u;
+  if (length >= 1e-18f && length <= 1e18f) return v / length;
+  const float m = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+  if (!(m >= 1e-30f)) return std::nullopt;
+  const vec3 s = v / m;  // largest component ±1: |s| in [1, √3]
+  return s / glm::length(s);
 }
 
 }  // namespace

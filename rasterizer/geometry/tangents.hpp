@@ -59,7 +59,8 @@ struct TriangleTangents {
 // Not normalised: the lecture sums them as they come.
 TriangleTangents triangle_tangents(vec3 p1, vec3 p2, vec3 p3, vec2 uv1, vec2 uv2, vec2 uv3);
 
-// n normalised, or (0, 0, 1) when n is zero-length or not finite.
+// n normalised (to unit length even when tiny or huge), or (0, 0, 1) when n is zero-length (every
+// component under 1e-30: zero or denormal) or not finite.
 vec3 unit_normal(vec3 n);
 
 // The first vector of Duff, Burgess, Christensen, Hery, Kensler, Liani and Villemin, "Building an

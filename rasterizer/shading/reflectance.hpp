@@ -4,6 +4,7 @@
 // surface point.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 #include "../math.hpp"
@@ -11,10 +12,19 @@
 
 namespace glass {
 
-// normalize(v), or `fallback` when v has no direction (zero, denormal, non-finite length).
+// normalize(v), or `fallback` when v has no direction: zero, denormal (every component under
+// 1e-30), or not finite. |v|² under- or overflows float when |v| is outside about [1e-19, 1e19];
+// there v is first scaled by its largest component (as normal_map.hpp's normalize_or does), so
+// a tiny or huge finite vector still gives its direction at unit length. In between it is
+// v / |v|, the plain formula.
 inline vec3 safe_normalize(vec3 v, vec3 fallback = vec3(0, 0, 1)) {
   const float len = glm::length(v);
-  return (len > 1e-30f && std::isfinite(len)) ? v / len : fallback;
+  if (len >= 1e-18f && len <= 1e18f) return v / len;  // |v|² a normal float (false for NaN)
+  if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) return fallback;
+  const float m = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+  if (!(m >= 1e-30f)) return fallback;
+  const vec3 s = v / m;  // largest component ±1: |s| in [1, √3]
+  return s / glm::length(s);
 }
 
 // Lambert: max(n·l, 0).
@@ -72,7 +82,7 @@ inline vec3 shade(const Lights& lights, const Material& m, vec3 p, vec3 n, vec3 
     const vec3 to_light = light.position - p;
     const float d = glm::length(to_light);
     if (!(d > 0)) continue;
-    add(to_light / d, light.color * attenuation(light, d));
+    add(safe_normalize(to_light), light.color * attenuation(light, d));  // to_light / d, also when d under- or overflows
   }
   for (const DirectionalLight& light : lights.directionals) add(safe_normalize(-light.direction), light.color);
   return c;

@@ -42,9 +42,16 @@ struct LitTextureShader {
   std::optional<vec4> fragment(const Fragment<Varyings>& f) const {
     vec3 light_weighting(1.0f);
     if (use_lighting) {
-      const vec3 n = glm::normalize(f.varyings.transformed_normal);
-      const vec3 l = glm::normalize(point_lighting_location - f.varyings.position);
-      light_weighting = ambient_color + point_lighting_color * std::max(glm::dot(n, l), 0.0f);
+      // GLSL leaves normalize(0) undefined (here it is NaN): a zero normal, or a light at the
+      // shaded point, has no direction and adds no diffuse light. Otherwise the lecture's formula.
+      const vec3 normal = f.varyings.transformed_normal, to_light = point_lighting_location - f.varyings.position;
+      float diffuse = 0.0f;
+      if (glm::dot(normal, normal) > 0 && glm::dot(to_light, to_light) > 0) {
+        const vec3 n = glm::normalize(normal);
+        const vec3 l = glm::normalize(to_light);
+        diffuse = std::max(glm::dot(n, l), 0.0f);
+      }
+      light_weighting = ambient_color + point_lighting_color * diffuse;
     }
     const vec4 fragment_color = use_textures ? texture2D(sampler, f.varyings.texture_coord) : vec4(1.0f);
     return vec4(vec3(fragment_color) * light_weighting, fragment_color.a);
