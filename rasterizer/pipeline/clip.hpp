@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 
 #include "varyings.hpp"
 
@@ -83,18 +84,60 @@ ClipVertex<N> intersect_edge(const ClipVertex<N>& in, const ClipVertex<N>& out, 
   return v;
 }
 
+// The same cut in double, for the edges where float overflows: a finite vertex can lie
+// beyond float's range from a plane (w = 5e36 against a guard band of g = 8192: g·w = 4e40)
+// or from the other end (x from −3e38 to 3e38), and the float cut is then NaN. In double
+// nothing overflows (|distance| <= 3.4e38 · (1 + g) < 1e308), and the cut point lies between
+// the edge's ends (t in [0, 1]), so it is finite again as a float.
+template <int N>
+ClipVertex<N> intersect_edge_wide(const ClipVertex<N>& in, const ClipVertex<N>& out, const ClipPlane& plane) {
+  const auto distance = [&](const vec4& p) {
+    return double(plane.normal.x) * p.x + double(plane.normal.y) * p.y + double(plane.normal.z) * p.z +
+           double(plane.normal.w) * p.w + double(plane.offset);
+  };
+  const double d_in = distance(in.position), d_out = distance(out.position);
+  const double t = d_in / (d_in - d_out);
+  ClipVertex<N> v;
+  for (int k = 0; k < 4; ++k)
+    v.position[k] = float(double(in.position[k]) + t * (double(out.position[k]) - double(in.position[k])));
+  for (int k = 0; k < N; ++k)
+    v.varyings[k] = float(double(in.varyings[k]) + t * (double(out.varyings[k]) - double(in.varyings[k])));
+  return v;
+}
+
+// intersect_edge, falling back to intersect_edge_wide where float overflowed (every finite
+// input takes the float path bit for bit as before; only NaN or infinite results take the other).
+template <int N>
+ClipVertex<N> cut_edge(const ClipPlane& plane, const ClipVertex<N>& in, const ClipVertex<N>& out, float d_in,
+                       float d_out) {
+  ClipVertex<N> v = intersect_edge(in, out, d_in, d_out);
+  bool finite = std::isfinite(d_in) && std::isfinite(d_out);
+  for (int k = 0; k < 4; ++k) finite = finite && std::isfinite(v.position[k]);
+  for (int k = 0; k < N; ++k) finite = finite && std::isfinite(v.varyings[k]);
+  return finite ? v : intersect_edge_wide(in, out, plane);
+}
+
 // One Sutherland-Hodgman pass: keeps the part of `in` inside `plane`.
+// In exact arithmetic a convex polygon gains at most one vertex a plane, which is what
+// kMaxClipVertices counts. Rounded cut points can make it slightly non-convex, or degenerate
+// (a cut from x = −4e37 onto a w = 0 vertex lands on (0, 0, 0, 0), whose distance to every
+// plane is 0), and then a pass can cross its plane more than twice: vertices beyond the
+// capacity are dropped. Each vertex kept is inside the planes passed so far, so the polygon
+// still is (found by fuzz/, the rasterizer target: it overflowed the array).
 template <int N>
 void clip_polygon_against(const ClipPlane& plane, const ClipPolygon<N>& in, ClipPolygon<N>& out) {
   out.count = 0;
+  const auto keep = [&out](const ClipVertex<N>& v) {
+    if (out.count < kMaxClipVertices) out.vertices[out.count++] = v;
+  };
   for (int i = 0; i < in.count; ++i) {
     const ClipVertex<N>& a = in.vertices[i];
     const ClipVertex<N>& b = in.vertices[(i + 1) % in.count];
     const float da = plane.distance(a.position), db = plane.distance(b.position);
     const bool a_in = da >= 0, b_in = db >= 0;
-    if (a_in) out.vertices[out.count++] = a;
-    if (a_in && !b_in) out.vertices[out.count++] = intersect_edge(a, b, da, db);
-    if (!a_in && b_in) out.vertices[out.count++] = intersect_edge(b, a, db, da);
+    if (a_in) keep(a);
+    if (a_in && !b_in) keep(cut_edge(plane, a, b, da, db));
+    if (!a_in && b_in) keep(cut_edge(plane, b, a, db, da));
   }
 }
 
@@ -112,6 +155,30 @@ inline vec4 clamp_to_volume(const ClipPlanes& planes, vec4 p) {
   p.x = std::clamp(p.x, -(gx * p.w), gx * p.w);
   p.y = std::clamp(p.y, -(gy * p.w), gy * p.w);
   return p;
+}
+
+// Homogeneous coordinates name the same point when scaled by any positive factor, but the
+// plane w >= kMinW is absolute: a triangle whose every |w| is below kMinW (all three points
+// possibly in front of the eye) would be dropped whole, unlike the same triangle scaled up.
+// So a triangle whose largest |w| is below 2^-32 is first scaled by a power of two, which
+// is exact in float, to bring that w into [1, 2) (less if a coordinate would overflow).
+// Ordinary triangles are left exactly as they are.
+template <int N>
+void rescale_tiny_w(std::array<ClipVertex<N>, 3>& v) {
+  float max_w = 0, max_all = 0;
+  for (const ClipVertex<N>& c : v)
+    for (int k = 0; k < 4; ++k) {
+      max_all = std::max(max_all, std::abs(c.position[k]));
+      if (k == 3) max_w = std::max(max_w, std::abs(c.position[k]));
+    }
+  if (!(max_w < 0x1p-32f) || max_w == 0) return;
+  int e_w = 0, e_all = 0;
+  std::frexp(max_w, &e_w);  // max_w < 2^e_w
+  std::frexp(max_all, &e_all);
+  const int scale = std::min(1 - e_w, 127 - e_all);
+  if (scale <= 0) return;  // a coordinate near float's top: no room to scale up
+  for (ClipVertex<N>& c : v)
+    for (int k = 0; k < 4; ++k) c.position[k] = std::ldexp(c.position[k], scale);
 }
 
 // Clips triangle (a, b, c) to the planes. `out` receives the convex polygon that

@@ -81,12 +81,13 @@ DrawStats draw(RenderTarget& target, std::span<const Vertex> vertices, std::span
   stats.vertices_shaded = shaded.size();
 
   for (std::size_t i = 0; i < indices.size() / 3; ++i) {
-    const auto corners = assemble_triangle(shaded, indices, i);  // primitive assembly
+    auto corners = assemble_triangle(shaded, indices, i);  // primitive assembly
     ++stats.triangles_in;
     if (!is_finite(corners[0].position) || !is_finite(corners[1].position) || !is_finite(corners[2].position)) {
       ++stats.triangles_nonfinite;
       continue;
     }
+    rescale_tiny_w(corners);  // homogeneous: the same triangle, with w clear of the w >= kMinW plane
     ClipPolygon<N> polygon;  // clip
     const ClipResult clipped = clip_triangle(corners[0], corners[1], corners[2], planes, polygon);
     if (clipped == ClipResult::outside) {

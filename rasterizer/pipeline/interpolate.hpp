@@ -12,6 +12,8 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 
 #include "options.hpp"
 #include "rasterize_halfspace.hpp"
@@ -34,7 +36,13 @@ template <int N>
 vec3 varying_weights(const Triangle<N>& t, const vec3& lambda, Interpolation mode) {
   if (mode != Interpolation::perspective) return lambda;
   const vec3 r(lambda[0] * t.q[0], lambda[1] * t.q[1], lambda[2] * t.q[2]);
-  return r * (1.0f / (r[0] + r[1] + r[2]));
+  const float inv = 1.0f / (r[0] + r[1] + r[2]);
+  if (std::isfinite(inv)) return r * inv;
+  // Σ λ q below 1/FLT_MAX (w up to 3.4e38 makes q = 1/w a denormal): 1/Σ is infinite and
+  // r·∞ gives NaN for a zero r_i. In double the same quotient is finite, in [0, 1] (some
+  // λ_i >= 1/3 inside the triangle, every q_i > 0), so μ stays a weight (fuzz/: rasterizer).
+  const glm::dvec3 rd(double(lambda[0]) * t.q[0], double(lambda[1]) * t.q[1], double(lambda[2]) * t.q[2]);
+  return vec3(rd / (rd[0] + rd[1] + rd[2]));
 }
 
 template <int N>
@@ -63,7 +71,27 @@ Floats<N> varying_derivatives(const Triangle<N>& t, const vec3& lambda, const ve
     for (int i = 0; i < 3; ++i) dmu[i] = (t.q[i] * g[i] - mu[i] * dd) / d;
   }
   // Σ dμ_i = 0, so d/dx (a_0 + μ_1 Δ_1 + μ_2 Δ_2) = dμ_1 Δ_1 + dμ_2 Δ_2.
-  for (int k = 0; k < N; ++k) out[k] = dmu[1] * t.varying_deltas[0][k] + dmu[2] * t.varying_deltas[1][k];
+  bool finite = true;
+  for (int k = 0; k < N; ++k) {
+    out[k] = dmu[1] * t.varying_deltas[0][k] + dmu[2] * t.varying_deltas[1][k];
+    finite = finite && std::isfinite(out[k]);
+  }
+  if (finite) return out;
+  // Float overflowed on the way: with 1/w spanning 1e20 (w clipped at kMinW) to 1e-35 in one
+  // triangle, q_i g_i / D reaches 1e65, and ∞ − ∞ is NaN. The same formulas in double keep
+  // every intermediate finite, so the result is the correctly rounded derivative: ±∞ only
+  // where the true value is beyond float's range, never NaN (fuzz/: the rasterizer target).
+  double dmu_wide[3], g_wide[3];
+  for (int i = 0; i < 3; ++i)
+    g_wide[i] = double(axis == 0 ? t.edges[i].a : t.edges[i].b) * double(kSubpixelScale) / double(t.area2);
+  for (int i = 0; i < 3; ++i) dmu_wide[i] = g_wide[i];
+  if (mode == Interpolation::perspective) {
+    double d = 0, dd = 0;
+    for (int i = 0; i < 3; ++i) d += double(lambda[i]) * t.q[i], dd += g_wide[i] * t.q[i];
+    for (int i = 0; i < 3; ++i) dmu_wide[i] = (t.q[i] * g_wide[i] - double(mu[i]) * dd) / d;
+  }
+  for (int k = 0; k < N; ++k)
+    out[k] = float(dmu_wide[1] * t.varying_deltas[0][k] + dmu_wide[2] * t.varying_deltas[1][k]);
   return out;
 }
 
@@ -86,15 +114,49 @@ Floats<N> varyings_at(const Triangle<N>& t, int x, int y, Interpolation mode) {
   return interpolate_varyings(t, varying_weights(t, lambda, mode), mode);
 }
 
+// varyings_at in double, for quad_derivatives when float overflows: far outside a sliver
+// λ reaches 2^58 and an extrapolated varying passes float's range on both pixels of the quad,
+// whose difference ∞ − ∞ is NaN. Here every intermediate stays finite (|λ q / Σ λ q| and the
+// varyings are bounded far below 1e308), so the difference is finite before it is rounded.
+template <int N>
+std::array<double, N> varyings_at_wide(const Triangle<N>& t, int x, int y, Interpolation mode) {
+  std::array<double, N> out;
+  if (mode == Interpolation::flat) {
+    for (int k = 0; k < N; ++k) out[k] = t.provoking[k];
+    return out;
+  }
+  const std::int64_t cx = std::int64_t(x) * kSubpixelScale + kSubpixelScale / 2;
+  const std::int64_t cy = std::int64_t(y) * kSubpixelScale + kSubpixelScale / 2;
+  double mu[3];
+  for (int i = 0; i < 3; ++i) mu[i] = double(t.edges[i].at(cx, cy)) / double(t.area2);
+  if (mode == Interpolation::perspective) {
+    const double d = mu[0] * t.q[0] + mu[1] * t.q[1] + mu[2] * t.q[2];
+    if (d > 0)
+      for (int i = 0; i < 3; ++i) mu[i] = mu[i] * t.q[i] / d;
+  }
+  for (int k = 0; k < N; ++k)
+    out[k] = t.varyings[0][k] + mu[1] * t.varying_deltas[0][k] + mu[2] * t.varying_deltas[1][k];
+  return out;
+}
+
 // GPU-style derivatives (GLSL's dFdxFine, dFdyFine): the difference across the 2x2 quad
-// that pixel (x, y) belongs to, along x (axis 0) or y (axis 1, downwards).
+// that pixel (x, y) belongs to, along x (axis 0) or y (axis 1, downwards). Never NaN: where
+// the float difference is not finite it is taken again in double (±∞ only if it truly is).
 template <int N>
 Floats<N> quad_derivatives(const Triangle<N>& t, int x, int y, Interpolation mode, int axis) {
   const int x0 = axis == 0 ? (x & ~1) : x, y0 = axis == 1 ? (y & ~1) : y;
   const Floats<N> a = varyings_at(t, x0, y0, mode);
   const Floats<N> b = varyings_at(t, x0 + (axis == 0), y0 + (axis == 1), mode);
   Floats<N> d;
-  for (int k = 0; k < N; ++k) d[k] = b[k] - a[k];
+  bool finite = true;
+  for (int k = 0; k < N; ++k) {
+    d[k] = b[k] - a[k];
+    finite = finite && std::isfinite(d[k]);
+  }
+  if (finite) return d;
+  const std::array<double, N> aw = varyings_at_wide(t, x0, y0, mode);
+  const std::array<double, N> bw = varyings_at_wide(t, x0 + (axis == 0), y0 + (axis == 1), mode);
+  for (int k = 0; k < N; ++k) d[k] = float(bw[k] - aw[k]);
   return d;
 }
 
