@@ -4,6 +4,8 @@
 // Prints each phase's time and the peak memory (getrusage's ru_maxrss).
 #include <sys/resource.h>
 
+#include <charconv>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -14,7 +16,12 @@ int main(int argc, char** argv) try {
   using namespace lod_normal_map;
   const std::filesystem::path out = argc > 1 ? argv[1] : "out";
   Options options;
-  if (argc > 2) options.resolution = std::stoi(argv[2]);
+  if (argc > 2) {  // the whole argument must be a number: "12abc" is an error, not 12
+    const char* end = argv[2] + std::strlen(argv[2]);
+    const auto [rest, error] = std::from_chars(argv[2], end, options.resolution);
+    if (error != std::errc() || rest != end || rest == argv[2])
+      throw glass::Error(std::string("the resolution must be a whole number, got '") + argv[2] + "'");
+  }
   std::filesystem::create_directories(out);
 
   const Assets a = make_assets(options);

@@ -339,7 +339,12 @@ class Loader {
     if (v.component_size <= 0 || v.components <= 0 || a.componentType == TINYGLTF_COMPONENT_TYPE_INT ||
         a.componentType == TINYGLTF_COMPONENT_TYPE_DOUBLE)
       fail(where + " has component type " + num(a.componentType) + ", which glTF does not allow");
-    if (a.bufferView < 0) return v;  // all zeros
+    if (a.bufferView < 0) {  // all zeros (glTF 3.6.2.3); nothing in the file bounds the count, so Glass does
+      if (a.count > kMaxGltfZeroAccessorCount)
+        fail(where + " has no bufferView and " + num(a.count) + " elements (all zeros); Glass reads at most " +
+             num(kMaxGltfZeroAccessorCount) + " such elements");
+      return v;
+    }
     const auto [data, length] = buffer_view_bytes(a.bufferView, where);
     const std::size_t element = std::size_t(v.components) * std::size_t(v.component_size);
     const std::size_t byte_stride = m_.bufferViews[std::size_t(a.bufferView)].byteStride;
@@ -523,7 +528,13 @@ class Loader {
         fail(where + ": POSITION " + num(i) + " is not finite (" + std::to_string(p.x) + ", " + std::to_string(p.y) +
              ", " + std::to_string(p.z) + ")");
       v.position = vec3(p);
-      if (uvs) v.uv = vec2(float(uvs->get(i, 0)), float(1.0 - uvs->get(i, 1)));  // v_glass = 1 − v_gltf
+      if (uvs) {
+        const double u = uvs->get(i, 0), w = uvs->get(i, 1);
+        if (!std::isfinite(u) || !std::isfinite(w))  // a NaN uv would reach the sampler
+          fail(where + ": TEXCOORD_0 " + num(i) + " is not finite (" + std::to_string(u) + ", " + std::to_string(w) +
+               ")");
+        v.uv = vec2(float(u), float(1.0 - w));  // v_glass = 1 − v_gltf
+      }
       if (normals) {
         const dvec3 nn(normals->get(i, 0), normals->get(i, 1), normals->get(i, 2));
         const double len = glm::length(nn);

@@ -76,13 +76,14 @@
 // (its message); an extensionsRequired entry Glass does not support (named, with a word on
 // the Draco, meshopt and Basis Universal compressions); a Draco-compressed primitive without
 // an uncompressed fallback; an accessor, buffer view or index out of its bounds or of the
-// wrong type; sparse accessors; NaN or infinite positions; a missing or unreadable texture
-// (naming the texture's file or source and the glTF file); a node graph with a cycle; and a
-// scene with no triangle primitive at all. What is skipped or ignored goes into warnings
-// (each once), among them every extensionsUsed entry Glass ignores. A .glb is told by its
-// magic "glTF", whatever the file's name.
+// wrong type; sparse accessors; NaN or infinite positions or TEXCOORD_0s; a missing or
+// unreadable texture (naming the texture's file or source and the glTF file); a node graph
+// with a cycle; and a scene with no triangle primitive at all. What is skipped or ignored
+// goes into warnings (each once), among them every extensionsUsed entry Glass ignores. A .glb
+// is told by its magic "glTF", whatever the file's name.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -92,6 +93,11 @@
 #include "mesh.hpp"
 
 namespace glass {
+
+// An accessor without a bufferView reads as zeros, so no byte in the file bounds its count: Glass
+// refuses more than this many elements in one (2^24: 800 MB of vertices), rather than allocating
+// whatever a broken or hostile file claims.
+inline constexpr std::size_t kMaxGltfZeroAccessorCount = std::size_t(1) << 24;
 
 // When a primitive without (usable) TANGENTs gets MikkTSpace tangents.
 enum class GltfTangents {

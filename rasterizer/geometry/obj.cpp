@@ -73,7 +73,8 @@ class Scanner {
       } else if (key == "vn") {
         fail_unless(t.size() == 4, "a normal needs x y z");
         const std::vector<double> n = numbers(t);
-        fail_unless(n[0] != 0 || n[1] != 0 || n[2] != 0, "a normal of zero length");
+        // Zero as tinyobjloader stores it, in float: 1e-50 is not zero in double but is in float.
+        fail_unless(float(n[0]) != 0 || float(n[1]) != 0 || float(n[2]) != 0, "a normal of zero length");
         ++scan_.normals;
       } else if (key == "f") {
         fail_unless(t.size() >= 4, "a face needs at least three corners");
@@ -113,6 +114,8 @@ class Scanner {
       fail_unless(!s.empty() && ec == std::errc() && end == s.data() + s.size(),
                   in_quotes(t[i]) + " is not a number");
       fail_unless(std::isfinite(x), in_quotes(t[i]) + " is not finite");
+      // tinyobjloader keeps floats: 1e39 would become infinity.
+      fail_unless(std::isfinite(float(x)), in_quotes(t[i]) + " is too large for a float");
       out.push_back(x);
     }
     return out;
@@ -298,8 +301,9 @@ ObjModel load_obj(const std::filesystem::path& path) {
         const auto [it, inserted] = vertex_of.try_emplace({c.v, c.vt, c.vn}, std::uint32_t(part.mesh.vertices.size()));
         if (inserted) {
           MeshVertex v{vec3(position_of(a, c.v)), vec3(0), vec2(0), vec4(0)};
-          if (c.vn >= 0)
-            v.normal = glm::normalize(vec3(a.normals[3 * c.vn], a.normals[3 * c.vn + 1], a.normals[3 * c.vn + 2]));
+          if (c.vn >= 0)  // in double: a float dot product underflows for (1e-30, 0, 0), overflows for 1e30
+            v.normal =
+                vec3(glm::normalize(dvec3(a.normals[3 * c.vn], a.normals[3 * c.vn + 1], a.normals[3 * c.vn + 2])));
           else
             v.normal = computed[c.v];
           if (c.vt >= 0) v.uv = vec2(a.texcoords[2 * c.vt], a.texcoords[2 * c.vt + 1]);

@@ -7,6 +7,10 @@
 
 namespace glass {
 
+// Every target draw() can fill is an Image Glass can hold (image.hpp's limits).
+static_assert(kMaxViewportSize <= kMaxImageSize &&
+              static_cast<long long>(kMaxViewportSize) * kMaxViewportSize <= kMaxImageTexels);
+
 RenderTarget::RenderTarget(int width, int height, TargetOptions options) {
   if (width < 1 || height < 1 || width > kMaxViewportSize || height > kMaxViewportSize)
     throw Error("render target size " + std::to_string(width) + "x" + std::to_string(height) +

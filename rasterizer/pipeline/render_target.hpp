@@ -15,7 +15,9 @@ struct TargetOptions {
 
 class RenderTarget {
  public:
-  // Throws glass::Error for sizes outside 1..kMaxViewportSize.
+  // Throws glass::Error, with the size, for sizes outside 1..kMaxViewportSize (16384, setup.hpp:
+  // the largest viewport draw() accepts) per side; checked before anything is allocated. The
+  // largest target, 16384², is 2^28 pixels: 4 GiB of colour and 1 GiB of depth.
   RenderTarget(int width, int height, TargetOptions options = {});
 
   int width() const { return color_.width; }

@@ -1,10 +1,14 @@
 #include "image.hpp"
 
 #include <OpenImageIO/imageio.h>
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <memory>
 #include <string>
 #include <system_error>
@@ -13,10 +17,27 @@
 
 namespace glass {
 
+namespace {
+
+// "" for a size within the limits (image.hpp); otherwise why not, as "out of range (…)".
+std::string size_problem(long long w, long long h) {
+  if (w >= 1 && h >= 1 && w <= kMaxImageSize && h <= kMaxImageSize && w * h <= kMaxImageTexels) return "";
+  return "out of range (1 to " + std::to_string(kMaxImageSize) + " per side, at most " +
+         std::to_string(kMaxImageTexels) + " texels)";
+}
+
+std::string size_text(long long w, long long h) {
+  std::string s = std::to_string(w);
+  s += 'x';
+  s += std::to_string(h);
+  return s;
+}
+
+}  // namespace
+
 Image::Image(int w, int h, vec4 fill) : width(w), height(h) {
-  if (w <= 0 || h <= 0 || w > kMaxImageSize || h > kMaxImageSize)
-    throw Error("image size " + std::to_string(w) + "x" + std::to_string(h) + " is out of range (1 to " +
-                std::to_string(kMaxImageSize) + " per side)");
+  if (const std::string why = size_problem(w, h); !why.empty())
+    throw Error("image size " + size_text(w, h) + " is " + why);
   pixels.assign(std::size_t(w) * std::size_t(h), fill);
 }
 
@@ -57,6 +78,10 @@ bool is_srgb_file(const OIIO::ImageSpec& spec) {
 }  // namespace
 
 Image load_image(const std::filesystem::path& path, ColorRole role) {
+  // In plain words what OpenImageIO would say less clearly ("Not a PNG file" for a folder).
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw Error("cannot read image " + quoted(path) + ": it is a folder");
+  if (!std::filesystem::exists(path, ec)) throw Error("cannot read image " + quoted(path) + ": no such file");
   // Alpha stays as stored (straight, as PNG keeps it): OpenImageIO would otherwise
   // premultiply on read, in the file's encoded colour space.
   OIIO::ImageSpec config;
@@ -64,10 +89,15 @@ Image load_image(const std::filesystem::path& path, ColorRole role) {
   auto in = OIIO::ImageInput::open(path.string(), &config);
   if (!in) throw Error("cannot read image " + quoted(path) + ": " + OIIO::geterror());
   const OIIO::ImageSpec& spec = in->spec();
-  if (spec.width <= 0 || spec.height <= 0 || spec.width > kMaxImageSize || spec.height > kMaxImageSize)
-    throw Error("image " + quoted(path) + " is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-                ": out of range (1 to " + std::to_string(kMaxImageSize) + " per side)");
-  const int channels = spec.nchannels;
+  // The header's word, checked before a pixel is read or allocated (image.hpp's limits).
+  if (const std::string why = size_problem(spec.width, spec.height); !why.empty())
+    throw Error("image " + quoted(path) + ": its header says " + size_text(spec.width, spec.height) + ", " + why);
+  // read_image reads all `depth` slices of a volume: the buffer below holds one.
+  if (spec.depth != 1)
+    throw Error("image " + quoted(path) + " is a volume (depth " + std::to_string(spec.depth) +
+                "), not a 2D image");
+  // Channels past the fourth (an EXR's depth, say) are not read: the buffer stays 4 per texel at most.
+  const int channels = std::min(spec.nchannels, 4);
   if (channels < 1) throw Error("image " + quoted(path) + " has no channels");
   std::vector<float> raw(std::size_t(spec.width) * std::size_t(spec.height) * std::size_t(channels));
   if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, raw.data()))
@@ -88,6 +118,13 @@ Image load_image(const std::filesystem::path& path, ColorRole role) {
 }
 
 void save_image(const std::filesystem::path& path, const Image& image, ColorRole role) {
+  // Image is a plain struct: its members may disagree, and OpenImageIO would read past the pixels.
+  if (const std::string why = size_problem(image.width, image.height); !why.empty())
+    throw Error("cannot save image " + quoted(path) + ": its size " + size_text(image.width, image.height) + " is " +
+                why);
+  if (image.pixels.size() != std::size_t(image.width) * std::size_t(image.height))
+    throw Error("cannot save image " + quoted(path) + ": it is " + std::to_string(image.width) + "x" +
+                std::to_string(image.height) + " but has " + std::to_string(image.pixels.size()) + " pixels");
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
   bool eight_bit;
@@ -114,19 +151,41 @@ void save_image(const std::filesystem::path& path, const Image& image, ColorRole
   spec.attribute("oiio:ColorSpace", eight_bit && role == ColorRole::color ? "sRGB" : "Linear");
   spec.attribute("oiio:UnassociatedAlpha", 1);  // the pixels are straight alpha: store them as they are
 
-  // The temporary keeps the extension, which tells OpenImageIO the format.
+  // Where it goes, checked first so the message says why in plain words.
+  std::error_code ec;
+  const std::filesystem::path folder = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
+  if (!std::filesystem::exists(folder, ec))
+    throw Error("cannot save image " + quoted(path) + ": the folder " + quoted(folder) + " does not exist");
+  if (!std::filesystem::is_directory(folder, ec))
+    throw Error("cannot save image " + quoted(path) + ": " + quoted(folder) + " is not a folder");
+  if (std::filesystem::is_directory(path, ec)) throw Error("cannot save image " + quoted(path) + ": it is a folder");
+
+  // The temporary keeps the extension, which tells OpenImageIO the format; the process id and
+  // a counter keep it apart from other processes' and threads' saves.
+  static std::atomic<unsigned> counter{0};
   std::filesystem::path tmp = path;
   std::string tmp_name(1, '.');
   tmp_name += path.stem().string();
   tmp_name += ".tmp";
   tmp_name += std::to_string(::getpid());
+  tmp_name += '-';
+  tmp_name += std::to_string(counter++);
   tmp_name += path.extension().string();
   tmp.replace_filename(tmp_name);
+  bool created = false;  // only a temporary this call made is removed
   const auto fail = [&](const std::string& why) {
     std::error_code ignored;
-    std::filesystem::remove(tmp, ignored);
+    if (created) std::filesystem::remove(tmp, ignored);
     throw Error("cannot save image " + quoted(path) + ": " + why);
   };
+  // Created here first for the system's reason when it cannot be (a read-only or full disk,
+  // no permission); OpenImageIO's own message would not say. OpenImageIO then rewrites it.
+  if (const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666); fd >= 0) {
+    created = true;
+    ::close(fd);
+  } else {
+    fail("cannot create the temporary file " + quoted(tmp) + " beside it: " + std::strerror(errno));
+  }
   {
     auto out = OIIO::ImageOutput::create(tmp.string());
     if (!out) fail(OIIO::geterror());
@@ -136,7 +195,6 @@ void save_image(const std::filesystem::path& path, const Image& image, ColorRole
     if (!wrote) fail(out->geterror());
     if (!out->close()) fail(out->geterror());
   }
-  std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
   if (ec) fail(ec.message());
 }

@@ -28,7 +28,13 @@ struct Image {
   const vec4& at(int x, int y) const { return pixels[std::size_t(y) * std::size_t(width) + std::size_t(x)]; }
 };
 
-inline constexpr int kMaxImageSize = 32768;  // per side; larger sizes are refused, not allocated
+// Size limits, checked before anything is allocated (for a file: against its header, before
+// a pixel is read), so a corrupt or hostile header (a PNG claiming 100000x100000) gives a
+// glass::Error naming the file and the size instead of an attempt to allocate 160 GB.
+// At most kMaxImageSize per side and kMaxImageTexels in all: 2^28 = 16384², the largest
+// RenderTarget (kMaxViewportSize, setup.hpp), 4 GiB as linear RGBA floats.
+inline constexpr int kMaxImageSize = 32768;             // per side
+inline constexpr long long kMaxImageTexels = 1LL << 28;  // width × height
 
 // The sRGB transfer functions (IEC 61966-2-1), exactly, per channel.
 float srgb_to_linear(float c);
@@ -36,18 +42,22 @@ float linear_to_srgb(float c);
 std::uint8_t encode_srgb8(float linear);  // clamp to [0, 1], encode, round to nearest; NaN → 0
 std::uint8_t encode_unorm8(float value);  // clamp to [0, 1], round to nearest; NaN → 0 (alpha)
 
-// Loads an image with 1 to 4 channels (grey, grey+alpha, RGB, RGBA) of 8, 16 or 32 bits.
+// Loads an image with 1 to 4 channels (grey, grey+alpha, RGB, RGBA; any further channels are
+// ignored) of 8, 16 or 32 bits.
 // Colour images stored as sRGB (as OpenImageIO reports them; 8- and 16-bit files that
 // say nothing are taken as sRGB) are decoded to linear. Alpha is never decoded.
-// Throws glass::Error naming the file when it cannot be read.
+// Throws glass::Error naming the file when it cannot be read, when its header gives a
+// size beyond the limits above (before reading a pixel), or when it is not a single 2D
+// image (a volume, depth > 1).
 Image load_image(const std::filesystem::path& path, ColorRole role = ColorRole::color);
 
 // Saves by extension: .png, .jpg, .jpeg, .tga, .bmp as 8-bit sRGB-encoded RGBA (alpha
 // stored linear); .exr, .tif, .tiff as 32-bit linear float RGBA. Writes a
 // temporary file beside the target and renames it into place, so a failed save leaves
-// no half-written file. Throws glass::Error naming the file. A data image (a normal map)
-// is stored as its numbers in 8-bit files too, not sRGB-encoded: load it back with
-// ColorRole::data.
+// no half-written file (nor the temporary). Throws glass::Error naming the file, also for
+// an Image whose size is out of the limits above or does not match its pixels. A data image
+// (a normal map) is stored as its numbers in 8-bit files too, not sRGB-encoded: load it
+// back with ColorRole::data.
 void save_image(const std::filesystem::path& path, const Image& image, ColorRole role = ColorRole::color);
 
 }  // namespace glass
