@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
 packages=(g++ cmake make pkg-config libglm-dev libopenimageio-dev libgtest-dev libbenchmark-dev libtinyobjloader-dev libtinygltf-dev libmeshoptimizer-dev
-          fonts-dejavu-core)
+          fonts-dejavu-core clang libclang-rt-14-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

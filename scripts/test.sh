@@ -17,4 +17,4 @@ bash scripts/debug_equals_release.sh
 echo "== 3/4 tests under AddressSanitizer + UBSan"
 cmake --workflow --preset asan
 echo "== 4/4 fuzzing"
-if [ -f scripts/fuzz.sh ]; then bash scripts/fuzz.sh "${GLASS_FUZZ_SECONDS:-45}"; else echo "(no fuzzers yet)"; fi
+if [ -f scripts/fuzz.sh ]; then bash scripts/fuzz.sh "${GLASS_FUZZ_SECONDS:-30}"; else echo "(no fuzzers yet)"; fi

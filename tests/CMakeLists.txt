@@ -24,3 +24,13 @@ foreach(test IN ITEMS
     glass_test(${test})
   endif()
 endforeach()
+
+# fuzz/: the fuzz targets' functions, compiled here without libFuzzer, replay every seed and
+# kept crash input (fuzz/corpus/<target>/, fuzz/crashes/<target>/) in every build.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_regression_test.cpp)
+  add_executable(fuzz_regression_test fuzz_regression_test.cpp ${PROJECT_SOURCE_DIR}/fuzz/obj_target.cpp
+                 ${PROJECT_SOURCE_DIR}/fuzz/gltf_target.cpp ${PROJECT_SOURCE_DIR}/fuzz/rasterizer_target.cpp)
+  target_link_libraries(fuzz_regression_test PRIVATE glass::glass glass_flags GTest::gtest GTest::gtest_main)
+  target_compile_definitions(fuzz_regression_test PRIVATE GLASS_FUZZ_DIR="${PROJECT_SOURCE_DIR}/fuzz")
+  gtest_discover_tests(fuzz_regression_test DISCOVERY_TIMEOUT 60)
+endif()
