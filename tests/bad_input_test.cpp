@@ -276,7 +276,7 @@ TEST(BadInputObj, ADirectoryIsRefusedNamingIt) {
   const fs::path dir = own_dir();
   const fs::path p = dir / "folder.obj";
   fs::create_directories(p);
-  EXPECT_TRUE(contains(obj_error(p), p.string())) << obj_error(p);
+  EXPECT_TRUE(contains(obj_error(p), glass::detail::in_quotes(p.string()) + " is a folder, not an OBJ file")) << obj_error(p);
 }
 
 // A non-UTF-8 file name is only bytes: the file loads, and a missing one is named by its bytes.

@@ -52,6 +52,9 @@ class Scanner {
   explicit Scanner(const Path& path) : path_(path) {}
 
   Scan run() {
+    // A folder opens as a stream on Linux (and then reads as empty): say what it is.
+    if (std::filesystem::is_directory(path_))
+      throw Error("load_obj: " + in_quotes(path_.string()) + " is a folder, not an OBJ file");
     std::ifstream in(path_, std::ios::binary);
     if (!in) throw Error("load_obj: cannot open OBJ file '" + path_.string() + "'");
     std::vector<std::pair<int, std::string>> usemtl;  // checked once every mtllib is read
