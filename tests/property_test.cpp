@@ -260,12 +260,15 @@ TEST(Property, EveryRandomSceneGivesFiniteColourAndDepth) {
   EXPECT_GT(drawn, 300u) << "some of the scenes do draw";
 }
 
-// KNOWN BUG (disabled so that the suite stays green; see the issue-6 report): the same random
-// triangles should each cover no pixel more than once, but the clipper's cut points can land
-// off their plane (e.g. seed 60204, scene 113: (0.364, 1.84, -1e-7, 1e7) (1e-7, -0.650, 0.547,
-// 1.31) (1.47, -0.881, 0, 0): cutting an edge whose inside end is 2^24 times farther from the
-// plane than its outside end, t rounds to 1 and the "cut" is the outside vertex, which
-// clamp_to_volume then squashes), and the fan of the clipped polygon overlaps itself.
+// KNOWN LIMIT (disabled so that the suite stays green): the same random triangles should each
+// cover no pixel more than once. intersect_edge now cuts from the outside end when the inside end
+// is over 2^16 times farther from the plane (before, t rounded to 1 and the "cut" was the outside
+// vertex: seed 60204, scene 113, (0.364, 1.84, -1e-7, 1e7) (1e-7, -0.650, 0.547, 1.31)
+// (1.47, -0.881, 0, 0)), which brought the overlapping scenes from 26 to 8 of 3,000. The 8 left all
+// mix coordinates near 1e20 to 3.4e38 with ones near 1: float's spacing there exceeds the guard
+// band, cut points land off their plane and clamp_to_volume squashes them into a polygon that is
+// no longer convex (e.g. scene 268). Clipping such triangles exactly needs wider arithmetic than
+// float for the distances (open).
 TEST(Property, DISABLED_EveryRandomTriangleCoversNoPixelTwice) {
   const unsigned seed = 60204;
   std::mt19937 rng(seed);

@@ -72,13 +72,23 @@ inline unsigned outcode(const ClipPlanes& planes, const vec4& p) {
   return code;
 }
 
-// The point where edge inside→outside crosses the plane, d_in >= 0 > d_out. Always
-// computed from the inside end, so the two triangles sharing an edge cut it at the
-// same point, bit for bit.
+// The point where edge inside→outside crosses the plane, d_in >= 0 > d_out. Computed from
+// the inside end, so the two triangles sharing an edge cut it at the same point, bit for bit;
+// except when the inside end is more than 2^16 times farther from the plane than the outside
+// end: t = d_in / (d_in − d_out) then rounds towards 1 (to 1 exactly past 2^24) and the "cut"
+// lands beyond the plane, on the outside vertex, so it is computed from the outside end
+// instead. Which end is used depends only on the edge and the plane, never on the triangle,
+// so shared edges still cut identically.
 template <int N>
 ClipVertex<N> intersect_edge(const ClipVertex<N>& in, const ClipVertex<N>& out, float d_in, float d_out) {
-  const float t = d_in / (d_in - d_out);
   ClipVertex<N> v;
+  if (d_out < 0 && d_in > -d_out * 0x1p16f) {
+    const float s = d_out / (d_out - d_in);  // from the outside end: small, exact enough
+    v.position = out.position + s * (in.position - out.position);
+    for (int k = 0; k < N; ++k) v.varyings[k] = out.varyings[k] + s * (in.varyings[k] - out.varyings[k]);
+    return v;
+  }
+  const float t = d_in / (d_in - d_out);
   v.position = in.position + t * (out.position - in.position);
   for (int k = 0; k < N; ++k) v.varyings[k] = in.varyings[k] + t * (out.varyings[k] - in.varyings[k]);
   return v;
