@@ -9,12 +9,14 @@
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 bash scripts/setup.sh
-echo "== 1/4 tests (Release)"
+step() { echo "== $1 (after ${SECONDS} s)"; }
+step "1/4 tests (Release)"
 ctest --preset release
 [ "${1:-}" = "--quick" ] && exit 0
-echo "== 2/4 Debug equals Release"
+step "2/4 Debug equals Release"
 bash scripts/debug_equals_release.sh
-echo "== 3/4 tests under AddressSanitizer + UBSan"
+step "3/4 tests under AddressSanitizer + UBSan"
 cmake --workflow --preset asan
-echo "== 4/4 fuzzing"
+step "4/4 fuzzing"
 if [ -f scripts/fuzz.sh ]; then bash scripts/fuzz.sh "${GLASS_FUZZ_SECONDS:-30}"; else echo "(no fuzzers yet)"; fi
+echo "== whole suite passed in ${SECONDS} s"
