@@ -232,26 +232,23 @@ inline Panel render_panel(const Assets& a, Kind kind, int size) {
   // it: that is part of what the map costs.
   const glass::Texture map(kind == Kind::low_mapped ? a.normal_map : glass::Image(1, 1));
   const auto t0 = Clock::now();
-  if (kind == Kind::low_mapped) {
-    glass::WorldSpaceNormalMapShader s;
+  // The uniforms both shaders share: same model, camera, light and material.
+  const auto lit = [&](auto s) {
     s.model = model;
     s.view_projection = vp;
     s.normals = glass::normal_matrix(model);
     s.lights = &lights();
     s.material = kMaterial;
     s.eye = kCamera.eye;
+    return s;
+  };
+  if (kind == Kind::low_mapped) {
+    glass::WorldSpaceNormalMapShader s = lit(glass::WorldSpaceNormalMapShader{});
     s.normal_map = {&map, {.mip_filter = glass::MipFilter::linear, .wrap_u = glass::Wrap::clamp_to_edge,
                            .wrap_v = glass::Wrap::clamp_to_edge}};
     glass::draw(p.image, mesh, s, options);
   } else {
-    glass::PhongShader s;
-    s.model = model;
-    s.view_projection = vp;
-    s.normals = glass::normal_matrix(model);
-    s.lights = &lights();
-    s.material = kMaterial;
-    s.eye = kCamera.eye;
-    glass::draw(p.image, mesh, s, options);
+    glass::draw(p.image, mesh, lit(glass::PhongShader{}), options);
   }
   p.draw_ms = ms_since(t0);
   return p;
