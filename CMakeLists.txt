@@ -19,6 +19,7 @@ find_package(glm REQUIRED)
 find_package(tinyobjloader REQUIRED)  # Debian's libtinyobjloader-dev: single precision
 find_package(TinyGLTF REQUIRED)       # Debian's libtinygltf-dev (2.7)
 find_package(meshoptimizer REQUIRED)  # Debian's libmeshoptimizer-dev (0.18): simplification
+find_package(nlohmann_json REQUIRED)  # Debian's nlohmann-json3-dev (3.11): scene files, traces as JSON
 find_package(PkgConfig REQUIRED)
 # Through pkg-config: Debian's OpenImageIO CMake config names /usr/include/opencv4.
 pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO)
@@ -37,8 +38,14 @@ add_library(glass
   rasterizer/geometry/shapes.cpp
   rasterizer/geometry/simplify.cpp
   rasterizer/geometry/tangents.cpp
+  rasterizer/pipeline/debug_break.cpp
   rasterizer/pipeline/render_target.cpp
   rasterizer/pipeline/stats.cpp
+  rasterizer/pipeline/trace.cpp
+  rasterizer/scene/render.cpp
+  rasterizer/scene/scene.cpp
+  rasterizer/scene/scene_file.cpp
+  rasterizer/scene/showcase.cpp
   rasterizer/texture/image.cpp
   rasterizer/texture/mipmap.cpp
   rasterizer/texture/sampler.cpp
@@ -49,7 +56,7 @@ target_include_directories(glass PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/rasterizer)
 # The depth convention, decided once for everything that links Glass (see math.hpp).
 target_compile_definitions(glass PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE)
 target_link_libraries(glass PUBLIC glm::glm PkgConfig::OpenImageIO PRIVATE glass_flags tinyobjloader::tinyobjloader
-                      TinyGLTF::TinyGLTF meshoptimizer::meshoptimizer)
+                      TinyGLTF::TinyGLTF meshoptimizer::meshoptimizer nlohmann_json::nlohmann_json)
 target_compile_options(glass INTERFACE -ffp-contract=off)
 
 if(GLASS_BUILD_EXAMPLES)

@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
-packages=(g++ cmake make pkg-config libglm-dev libopenimageio-dev libgtest-dev libbenchmark-dev libtinyobjloader-dev libtinygltf-dev libmeshoptimizer-dev
+packages=(g++ cmake make pkg-config libglm-dev libopenimageio-dev libgtest-dev libbenchmark-dev libtinyobjloader-dev libtinygltf-dev libmeshoptimizer-dev nlohmann-json3-dev libcli11-dev gdb
           fonts-dejavu-core clang libclang-rt-14-dev)
 missing=()
 for p in "${packages[@]}"; do

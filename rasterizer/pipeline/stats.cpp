@@ -1,5 +1,7 @@
 #include "stats.hpp"
 
+#include "counters.hpp"
+
 namespace glass {
 
 DrawStats& DrawStats::operator+=(const DrawStats& o) {
@@ -25,6 +27,40 @@ std::ostream& operator<<(std::ostream& out, const DrawStats& s) {
              << ", rasterized " << s.triangles_rasterized << "\nfragments generated " << s.fragments_generated
              << ", depth-passed " << s.fragments_depth_passed << ", shaded " << s.fragments_shaded
              << ", discarded " << s.fragments_discarded << "\n";
+}
+
+}  // namespace glass
+
+namespace glass {
+
+SimulationCounters& SimulationCounters::operator+=(const SimulationCounters& o) {
+  texture_samples += o.texture_samples;
+  texels_fetched += o.texels_fetched;
+  lighting_evaluations += o.lighting_evaluations;
+  tangent_frames_generated += o.tangent_frames_generated;
+  varying_floats_interpolated += o.varying_floats_interpolated;
+  mip_levels_built += o.mip_levels_built;
+  depth_buffers_allocated += o.depth_buffers_allocated;
+  return *this;
+}
+
+SimulationCounters operator-(SimulationCounters a, const SimulationCounters& b) {
+  a.texture_samples -= b.texture_samples;
+  a.texels_fetched -= b.texels_fetched;
+  a.lighting_evaluations -= b.lighting_evaluations;
+  a.tangent_frames_generated -= b.tangent_frames_generated;
+  a.varying_floats_interpolated -= b.varying_floats_interpolated;
+  a.mip_levels_built -= b.mip_levels_built;
+  a.depth_buffers_allocated -= b.depth_buffers_allocated;
+  return a;
+}
+
+std::ostream& operator<<(std::ostream& out, const SimulationCounters& c) {
+  return out << "texture samples " << c.texture_samples << ", texels fetched " << c.texels_fetched
+             << "\nlighting evaluations " << c.lighting_evaluations << "\ntangent frames generated "
+             << c.tangent_frames_generated << "\nvarying floats interpolated " << c.varying_floats_interpolated
+             << "\nmip levels built " << c.mip_levels_built << "\ndepth buffers allocated " << c.depth_buffers_allocated
+             << "\n";
 }
 
 }  // namespace glass

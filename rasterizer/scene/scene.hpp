@@ -1,0 +1,145 @@
+// A scene: what glass::render() draws, and what a scene file (scene_file.hpp) describes.
+// Plain aggregates with defaults, so a course can also build one in C++:
+//
+//   glass::Scene scene;
+//   scene.objects.push_back({.name = "ball", .mesh = glass::ShapeSphere{.segments = 64}});
+//   scene.lights.points.push_back({.position = {2, 2, 2}});
+//
+// Relative file paths are relative to `base_dir` (a scene file's folder).
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "../geometry/mesh.hpp"
+#include "../geometry/tangents.hpp"
+#include "../math.hpp"
+#include "../pipeline/options.hpp"
+#include "../shading/camera.hpp"
+#include "../shading/lights.hpp"
+#include "../shading/normal_map.hpp"
+#include "../shading/reflectance.hpp"
+#include "../texture/sampler.hpp"
+#include "../texture/texture.hpp"
+
+namespace glass {
+
+// Procedural shapes (shapes.hpp), with make_*'s parameters and defaults.
+struct ShapeCube { float half_extent = 1.0f; };
+struct ShapeQuad {};
+struct ShapeSphere { int segments = 32, rings = 16; float radius = 1.0f; };
+struct ShapePlane { int nx = 1, nz = 1; float half_extent = 1.0f; };
+struct ShapeTorus { float major = 1.0f, minor = 0.35f; int segments = 48, sides = 24; };
+// A mesh file: .obj (load_obj) or .gltf/.glb (load_gltf); every mesh in it, with the object's material.
+struct MeshFile { std::filesystem::path path; };
+
+using MeshSource =
+    std::variant<ShapeCube, ShapeQuad, ShapeSphere, ShapePlane, ShapeTorus, MeshFile, std::shared_ptr<const Mesh>>;
+
+// Which shading model a material uses (the lecture's four, plus none):
+enum class ShadingModel {
+  unlit,          // the diffuse colour (times the base-colour texture): no lighting at all
+  flat,           // lit per fragment with the triangle's first vertex's position and normal
+  gouraud,        // lit at the vertices, the light interpolated
+  phong,          // normal interpolated, lit per fragment
+  normal_mapped,  // Phong with the normal from a normal (or height) map in tangent space
+};
+
+// A texture a material uses: a file (loaded sRGB for colour, linear for data), or one in memory.
+struct TextureSlot {
+  std::filesystem::path path;
+  std::shared_ptr<const Texture> texture;  // used instead of `path` when set
+  SamplerState sampler;
+};
+
+struct MaterialDesc {
+  ShadingModel shading = ShadingModel::phong;
+  Material material;                      // diffuse, specular, shininess; specular_model none: no specular
+  std::optional<TextureSlot> base_color;  // multiplies the diffuse colour
+  std::optional<TextureSlot> normal_map;  // tangent-space normals (requires shading normal_mapped)
+  NormalMapConvention normal_map_convention = NormalMapConvention::opengl;
+  std::optional<TextureSlot> height_map;  // bump map: converted once to a normal map (height_to_normal_map)
+  float height_strength = 1.0f;           // height_to_normal_map's strength
+  TangentMethod tangents = TangentMethod::lecture;  // when the mesh has none and the material needs them
+  Cull cull = Cull::none;
+};
+
+// Model transform: matrix, when set; otherwise T · Rz · Ry · Rx · S (rotations in degrees,
+// about the object's own axes: x first, then y, then z).
+struct Transform {
+  vec3 translate{0, 0, 0};
+  vec3 rotate_degrees{0, 0, 0};
+  vec3 scale{1, 1, 1};
+  std::optional<mat4> matrix;
+  mat4 to_matrix() const {
+    if (matrix) return *matrix;
+    mat4 m = glm::translate(mat4(1), translate);
+    m = glm::rotate(m, glm::radians(rotate_degrees.z), vec3(0, 0, 1));
+    m = glm::rotate(m, glm::radians(rotate_degrees.y), vec3(0, 1, 0));
+    m = glm::rotate(m, glm::radians(rotate_degrees.x), vec3(1, 0, 0));
+    return glm::scale(m, scale);
+  }
+};
+
+struct SceneObject {
+  std::string name;
+  MeshSource mesh = ShapeCube{};
+  Transform transform;
+  MaterialDesc material;
+};
+
+// What an image shows: the shaded colour, or one of the debug views.
+enum class View {
+  color,         // the scene as lit
+  depth,         // window depth, near white to far black (on the range of depths present)
+  normals,       // world-space shading normal, n·0.5 + 0.5
+  tangents,      // world-space tangent T, t·0.5 + 0.5 (black without tangents)
+  bitangents,    // world-space bitangent B
+  handedness,    // tangent w: +1 green, −1 red, no tangent black
+  uvs,           // (u, v, 0), wrapped into [0, 1)
+  mip_level,     // the base-colour (else normal-map) texture's level of detail, a colour per level
+  overdraw,      // fragments per pixel (all generated, before the depth test), a heat ramp
+  triangle_ids,  // a colour per triangle (hashed from draw and primitive index)
+  wireframe,     // the colour image with triangle edges drawn over it
+};
+
+struct RenderSettings {
+  int width = 640, height = 480;
+  int samples = 1;  // supersampling: 1, 4, 16 or 64 samples per pixel on a regular grid, box-filtered
+  int threads = 0;  // 0: the machine's cores
+  vec4 background{0, 0, 0, 1};  // linear RGBA
+  bool depth_test = true;       // false: no depth buffer is allocated, triangles draw in order
+};
+
+struct SceneOutput {
+  std::filesystem::path path;  // .png, .exr, ...: relative to the working directory
+  View view = View::color;
+};
+
+struct Scene {
+  Camera camera;
+  Lights lights;
+  std::vector<SceneObject> objects;
+  RenderSettings settings;
+  std::vector<SceneOutput> outputs;
+  std::filesystem::path base_dir;  // relative asset paths start here (a scene file's folder)
+  std::string source_name;         // where the scene came from, for messages ("scene.json")
+};
+
+// The name of a view as scene files and the command line spell it ("triangle_ids"), and back.
+// parse_view throws glass::Error listing the names.
+const char* view_name(View view);
+View parse_view(const std::string& name);
+const char* shading_model_name(ShadingModel model);
+
+}  // namespace glass
+
+namespace glass {
+// The built-in showcase (what `glass render` with no scene file draws): every shading
+// model side by side, textures made in code, so it needs no file.
+Scene showcase_scene();
+}  // namespace glass

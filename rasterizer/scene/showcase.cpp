@@ -1,0 +1,8 @@
+#include "scene.hpp"
+
+namespace glass {
+
+// Placeholder until the showcase scene lands.
+Scene showcase_scene() { return Scene{}; }
+
+}  // namespace glass
