@@ -19,7 +19,8 @@ foreach(test IN ITEMS
     lit_texture_test normal_map_test tangents_test mikktspace_test gltf_test normal_mapping_test
     normal_mapping_example_test simplify_test bake_test lod_normal_map_test
     stability_geometry_test stability_depth_test property_test stability_shading_test stability_texture_test
-    stability_tangents_test bad_input_test)
+    stability_tangents_test bad_input_test scene_file_test render_test trace_test counters_test debug_views_test
+    glass_cli_test gdb_test)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${test}.cpp)
     glass_test(${test})
   endif()
@@ -33,4 +34,17 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_regression_test.cpp)
   target_link_libraries(fuzz_regression_test PRIVATE glass::glass glass_flags GTest::gtest GTest::gtest_main)
   target_compile_definitions(fuzz_regression_test PRIVATE GLASS_FUZZ_DIR="${PROJECT_SOURCE_DIR}/fuzz")
   gtest_discover_tests(fuzz_regression_test DISCOVERY_TIMEOUT 60)
+endif()
+
+# The glass command, run as a subprocess by its test.
+if(TARGET glass_cli AND TARGET glass_cli_test)
+  add_dependencies(glass_cli_test glass_cli)
+  target_compile_definitions(glass_cli_test PRIVATE GLASS_CLI="$<TARGET_FILE:glass_cli>"
+                             GLASS_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
+endif()
+if(TARGET scene_file_test)
+  target_compile_definitions(scene_file_test PRIVATE GLASS_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gdb.cmake)
+  include(gdb.cmake)  # gdb_test's subject program, built for the debugger
 endif()
