@@ -3,6 +3,8 @@
 // acos in double), so that, compiled with -ffp-contract=off, it rounds as the reference does.
 #include "mikktspace.hpp"
 
+#include "../pipeline/counters.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -372,6 +374,7 @@ TangentReport generate_tangents_mikktspace(Mesh& mesh) {
     }
   }
   report.fallback_vertices = std::size_t(std::count(fallback.begin(), fallback.end(), true));
+  counters().tangent_frames_generated += vertices.size();
   return report;
 }
 

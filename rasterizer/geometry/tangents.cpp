@@ -1,4 +1,6 @@
 #include "tangents.hpp"
+
+#include "../pipeline/counters.hpp"
 #include "mikktspace.hpp"
 
 #include <algorithm>
@@ -138,6 +140,7 @@ TangentReport generate_tangents(Mesh& mesh) {
       ++report.fallback_vertices;
     }
   }
+  counters().tangent_frames_generated += vertices.size();
   return report;
 }
 

@@ -9,6 +9,8 @@
 #include "../geometry/mesh.hpp"
 #include "assemble.hpp"
 #include "clip.hpp"
+#include "counters.hpp"
+#include "debug_break.hpp"
 #include "depth.hpp"
 #include "interpolate.hpp"
 #include "options.hpp"
@@ -17,6 +19,8 @@
 #include "setup.hpp"
 #include "shader.hpp"
 #include "stats.hpp"
+#include "trace.hpp"
+#include "trace_record.hpp"
 #include "vertex_stage.hpp"
 
 namespace glass {
@@ -39,24 +43,38 @@ inline Rect draw_pixels(const RenderTarget& target, const Rect& viewport, const 
 
 // Depth test, fragment shader, write: one covered pixel. The depth test runs first; the
 // depth is written only for fragments the shader keeps, so testing early gives exactly
-// GL's late-test result (a Glass shader cannot write depth).
+// GL's late-test result (a Glass shader cannot write depth). `trace` is null except for
+// the traced pixel (trace.hpp), whose fragment is recorded step by step.
 template <class Shader>
 void process_fragment(RenderTarget& target, const Shader& shader, const Triangle<varying_count<varyings_of<Shader>>>& t,
-                      int x, int y, const EdgeValues& e, const DrawOptions& options, bool depth_test, DrawStats& stats) {
+                      int x, int y, const EdgeValues& e, const DrawOptions& options, bool depth_test,
+                      std::uint32_t primitive_id, DrawStats& stats, FragmentTrace* trace) {
   ++stats.fragments_generated;
   const vec3 lambda = screen_barycentrics(t, e);
   const float depth = interpolate_depth(t, lambda);
-  if (depth_test && !depth_passes(options.depth_compare, depth, target.depth(x, y))) return;
+  if (trace) [[unlikely]]
+    trace_coverage(*trace, t, e, lambda, depth, depth_test ? std::optional<float>(target.depth(x, y)) : std::nullopt);
+  if (depth_test && !depth_passes(options.depth_compare, depth, target.depth(x, y))) {
+    if (trace) [[unlikely]]
+      trace->depth_passed = false;
+    return;
+  }
   ++stats.fragments_depth_passed;
-  const Fragment<varyings_of<Shader>> fragment = make_fragment<varyings_of<Shader>>(t, x, y, depth, lambda, options.interpolation);
+  const Fragment<varyings_of<Shader>> fragment =
+      make_fragment<varyings_of<Shader>>(t, x, y, depth, lambda, options.interpolation, primitive_id);
   ++stats.fragments_shaded;
-  const std::optional<vec4> color = shader.fragment(fragment);
+  if (trace) [[unlikely]]
+    trace_varyings(*trace, fragment);
+  break_if_requested(x, y);  // GLASS_BREAK_AT=x,y: the debugger stops here, the shader one step on
+  const std::optional<vec4> color = shade_fragment(shader, fragment, trace);
   if (!color) {
     ++stats.fragments_discarded;
     return;
   }
   target.color(x, y) = *color;
   if (depth_test && options.depth_write) target.depth(x, y) = depth;
+  if (trace) [[unlikely]]
+    trace->written = true;
 }
 
 template <class Shader, class Vertex>
@@ -106,10 +124,16 @@ DrawStats draw(RenderTarget& target, std::span<const Vertex> vertices, std::span
       if (setup != SetupResult::ok) continue;
       ++stats.triangles_rasterized;
       rasterize_halfspace(t, pixels, [&](int x, int y, const EdgeValues& e) {  // rasterize, then per fragment:
-        process_fragment(target, shader, t, x, y, e, options, depth_test, stats);  // depth test, interpolate, shade, write
+        FragmentTrace* trace = nullptr;
+        if (options.trace && x == options.trace->pixel.x && y == options.trace->pixel.y) [[unlikely]]
+          trace = &begin_fragment_trace(*options.trace, options.label, i, k - 1, corners, t);
+        process_fragment(target, shader, t, x, y, e, options, depth_test, std::uint32_t(i), stats,
+                         trace);  // depth test, interpolate, shade, write
       });
     }
   }
+  counters().varying_floats_interpolated += stats.fragments_shaded * std::uint64_t(N);
+  if (options.trace) ++options.trace->draws;
   return stats;
 }
 

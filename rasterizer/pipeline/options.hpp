@@ -7,6 +7,8 @@
 
 namespace glass {
 
+struct PixelTrace;  // trace.hpp
+
 // Which triangles setup throws away. Front faces are counter-clockwise in normalised
 // device coordinates (GL's default), so as seen on screen. GL's default is no culling.
 enum class Cull { none, back, front };
@@ -29,6 +31,8 @@ struct DrawOptions {
   Interpolation interpolation = Interpolation::perspective;
   std::optional<Rect> viewport = std::nullopt;  // where NDC [-1,1]² lands, in pixels; default: the whole target
   std::optional<Rect> scissor = std::nullopt;   // pixels outside are never written; default: no scissor
+  PixelTrace* trace = nullptr;  // record every fragment at trace->pixel into it (trace.hpp)
+  const char* label = "";       // what the trace calls this draw
 };
 
 }  // namespace glass

@@ -1,5 +1,7 @@
 #include "render_target.hpp"
 
+#include "counters.hpp"
+
 #include <string>
 
 #include "../error.hpp"
@@ -16,7 +18,10 @@ RenderTarget::RenderTarget(int width, int height, TargetOptions options) {
     throw Error("render target size " + std::to_string(width) + "x" + std::to_string(height) +
                 " is out of range (1 to " + std::to_string(kMaxViewportSize) + " per side)");
   color_ = Image(width, height);
-  if (options.depth) depth_.assign(color_.pixels.size(), 1.0f);
+  if (options.depth) {
+    depth_.assign(color_.pixels.size(), 1.0f);
+    ++counters().depth_buffers_allocated;
+  }
 }
 
 void RenderTarget::clear(vec4 color, float depth) {

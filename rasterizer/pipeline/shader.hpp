@@ -10,9 +10,14 @@
 // draw<Shader> is a template on the shader, so both stages inline into the pipeline.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
 #include <optional>
 #include <type_traits>
 
+#include "counters.hpp"
 #include "interpolate.hpp"
 #include "varyings.hpp"
 
@@ -34,16 +39,38 @@ struct Fragment {
   float depth;        // window depth in [0, 1] (gl_FragCoord.z)
   bool front_facing;  // gl_FrontFacing
   V varyings;
+  std::uint32_t primitive_id = 0;  // the triangle's index in the draw's index list (gl_PrimitiveID)
 
   // The exact screen-space derivatives of the varyings at this pixel, per pixel to the
   // right (dFdx) and per row down (dFdy): computed only when called.
-  V dFdx() const { return from_floats<V>(varying_derivatives(*triangle_, lambda_, mu_, mode_, 0)); }
-  V dFdy() const { return from_floats<V>(varying_derivatives(*triangle_, lambda_, mu_, mode_, 1)); }
+  // Each counts its floats in counters().varying_floats_interpolated (N, or 2N for a quad's two pixels).
+  V dFdx() const { return from_floats<V>(count(varying_derivatives(*triangle_, lambda_, mu_, mode_, 0), 1)); }
+  V dFdy() const { return from_floats<V>(count(varying_derivatives(*triangle_, lambda_, mu_, mode_, 1), 1)); }
   // The same as a GPU computes them: differences between the pixels of the 2x2 quad this
   // pixel belongs to (GLSL's dFdxFine, dFdyFine), the neighbours interpolated whether or
   // not the triangle covers them.
-  V dFdx_quad() const { return from_floats<V>(quad_derivatives(*triangle_, pixel.x, pixel.y, mode_, 0)); }
-  V dFdy_quad() const { return from_floats<V>(quad_derivatives(*triangle_, pixel.x, pixel.y, mode_, 1)); }
+  V dFdx_quad() const { return from_floats<V>(count(quad_derivatives(*triangle_, pixel.x, pixel.y, mode_, 0), 2)); }
+  V dFdy_quad() const { return from_floats<V>(count(quad_derivatives(*triangle_, pixel.x, pixel.y, mode_, 1), 2)); }
+  // The varyings of the triangle's first (provoking) vertex: GLSL's `flat` qualifier, for the
+  // members a shader wants constant while others are interpolated.
+  V flat() const { return from_floats<V>(triangle_->provoking); }
+  // The distance in pixels from the pixel centre to the nearest edge of the (clipped) triangle
+  // drawn: E_i / |(a_i, b_i)|, the edge function normalised (wireframe overlays).
+  float edge_distance() const {
+    float d = std::numeric_limits<float>::infinity();
+    for (int i = 0; i < 3; ++i) {
+      const EdgeEquation& e = triangle_->edges[std::size_t(i)];
+      const double len = std::sqrt(double(e.a) * double(e.a) + double(e.b) * double(e.b));
+      const double edge_value = double(lambda_[i]) * double(triangle_->area2);
+      if (len > 0) d = std::min(d, float(edge_value / len / double(kSubpixelScale)));
+    }
+    return d;
+  }
+
+  static const Floats<varying_count<V>>& count(const Floats<varying_count<V>>& f, int times) {
+    counters().varying_floats_interpolated += std::uint64_t(times) * varying_count<V>;
+    return f;
+  }
 
   // Built by the pipeline (make_fragment), not by shaders.
   const Triangle<varying_count<V>>* triangle_ = nullptr;
@@ -53,10 +80,10 @@ struct Fragment {
 
 template <class V>
 Fragment<V> make_fragment(const Triangle<varying_count<V>>& t, int x, int y, float depth, const vec3& lambda,
-                          Interpolation mode) {
+                          Interpolation mode, std::uint32_t primitive_id = 0) {
   const vec3 mu = varying_weights(t, lambda, mode);
   return Fragment<V>{{x, y},  {float(x) + 0.5f, float(y) + 0.5f}, depth, t.front_facing,
-                     from_floats<V>(interpolate_varyings(t, mu, mode)), &t, lambda, mu, mode};
+                     from_floats<V>(interpolate_varyings(t, mu, mode)), primitive_id, &t, lambda, mu, mode};
 }
 
 // The varyings type of a shader, checked (see varyings.hpp).

@@ -1,13 +1,816 @@
+// Scene files: JSON read with nlohmann-json, then checked key by key against the schema in
+// examples/scenes/README.md.
+//
+// nlohmann's DOM keeps no positions, so the text is read twice: nlohmann parses it (and its
+// parse_error's byte offset becomes line:column for a syntax error), then, the text now known
+// to be valid JSON, a small scanner walks it once more and records where every value and every
+// key starts, by key path ("objects[0].material.diffuse"). A semantic error looks its path up,
+// so every message reads  <file>:<line>:<column>: <key path>: <what>.
+// Lines and columns count from 1; a column counts characters (UTF-8 code points), not bytes.
 #include "scene_file.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <cfloat>
+#include <cmath>
+#include <cstdlib>
+#include <cstddef>
+#include <fstream>
+#include <initializer_list>
+#include <iterator>
+#include <set>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <utility>
+#include <vector>
 
 #include "../error.hpp"
 
 namespace glass {
 
-// Placeholder until the scene file parser lands.
-Scene load_scene(const std::filesystem::path& path) { throw Error(path.string() + ": scene files are not read yet"); }
-Scene parse_scene(const std::string&, const std::string& name, const std::filesystem::path&) {
-  throw Error(name + ": scene files are not read yet");
+namespace {
+
+using json = nlohmann::json;
+
+// A scene file is a page of text; anything this large is a mistake (or an attack), refused
+// before it is read into memory.
+constexpr std::uintmax_t kMaxSceneBytes = 64u << 20;
+// The schema nests six levels deep; the scanner recurses, so it stops well before the stack would.
+constexpr int kMaxDepth = 64;
+
+// Limits, as RenderTarget (kMaxViewportSize, setup.hpp), the sampler and the shapes check them.
+constexpr int kMaxImageSide = 16384;
+constexpr int kMaxThreads = 256;
+constexpr int kMaxShapeDivisions = 65536;
+constexpr int kMaxAnisotropy = 16;
+
+std::string path_member(const std::string& parent, std::string_view key) {
+  std::string p = parent;
+  if (!p.empty()) p += '.';
+  p.append(key);
+  return p;
+}
+std::string path_index(const std::string& parent, std::size_t i) { return parent + "[" + std::to_string(i) + "]"; }
+
+// Levenshtein distance, for "did you mean".
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
+                        std::tolower(static_cast<unsigned char>(b[j - 1]));
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (same ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// 'a', 'b' or 'c'
+std::string quoted_list(std::initializer_list<std::string_view> names) {
+  std::string out;
+  std::size_t i = 0;
+  for (std::string_view n : names) {
+    if (i > 0) out += i + 1 == names.size() ? (names.size() > 2 ? ", or " : " or ") : ", ";
+    out += detail::in_quotes(n);
+    ++i;
+  }
+  return out;
+}
+
+const char* type_name(const json& j) {
+  switch (j.type()) {
+    case json::value_t::null: return "null";
+    case json::value_t::object: return "an object";
+    case json::value_t::array: return "an array";
+    case json::value_t::string: return "a string";
+    case json::value_t::boolean: return "a boolean";
+    case json::value_t::number_integer:
+    case json::value_t::number_unsigned:
+    case json::value_t::number_float: return "a number";
+    default: return "a value";
+  }
+}
+
+// What a value is, for "got ...": numbers and short strings as written, the rest by type.
+std::string describe(const json& j) {
+  if (j.is_number() || j.is_boolean()) return j.dump();
+  if (j.is_string()) {
+    std::string s = j.get<std::string>();
+    if (s.size() > 40) return "a string";
+    return "the string " + detail::in_quotes(s);
+  }
+  return type_name(j);
+}
+
+// Where things are in the text: byte offsets of every value and every key, by key path.
+struct Positions {
+  std::unordered_map<std::string, std::size_t> value, key;
+};
+
+class Parser {
+ public:
+  Parser(const std::string& text, std::string name) : text_(text), name_(std::move(name)) {
+    line_starts_.push_back(0);
+    for (std::size_t i = 0; i < text_.size(); ++i)
+      if (text_[i] == '\n') line_starts_.push_back(i + 1);
+  }
+
+  Scene parse(const std::filesystem::path& base_dir) {
+    if (text_.size() > kMaxSceneBytes)
+      throw Error(name_ + ": the scene file is " + std::to_string(text_.size()) + " bytes; at most " +
+                  std::to_string(kMaxSceneBytes) + " (64 MiB) are read");
+    json root;
+    try {
+      root = json::parse(text_);
+    } catch (const json::parse_error& e) {
+      // e.byte counts from 1 and is the last character read: the one that broke the syntax.
+      // Where in the tree that was is unknown (the tree was not built), so no key path.
+      const std::size_t offset = e.byte > 0 ? e.byte - 1 : 0;
+      throw Error(where(offset) + ": " + syntax_message(e.what()));
+    } catch (const json::out_of_range&) {
+      // A number beyond double's range (1e400): the syntax is valid, so the scanner can find it.
+      scan();
+      fail_overflowing_number();
+    }
+    scan();
+
+    Scene scene;
+    scene.source_name = name_;
+    scene.base_dir = base_dir;
+    read_scene(root, scene);
+    return scene;
+  }
+
+ private:
+  // ---- messages --------------------------------------------------------------------------
+
+  // "[json.exception.parse_error.101] parse error at line 1, column 5: syntax error while
+  // parsing value - invalid literal; last read: 'tru,'": the part after the position and the
+  // preamble, "invalid literal; last read: 'tru,'".
+  static std::string syntax_message(const std::string& what) {
+    const std::size_t column = what.find("column ");
+    const std::size_t colon = what.find(": ", column == std::string::npos ? 0 : column);
+    std::string detail = colon == std::string::npos ? what : what.substr(colon + 2);
+    if (detail.rfind("syntax error while parsing ", 0) == 0) {
+      const std::size_t dash = detail.find(" - ");
+      if (dash != std::string::npos) detail = detail.substr(dash + 3);
+    }
+    return "JSON syntax error: " + detail;
+  }
+
+  void scan() {
+    std::size_t i = 0;
+    if (text_.compare(0, 3, "\xEF\xBB\xBF") == 0) i = 3;  // nlohmann skips a UTF-8 byte order mark
+    scan_value(i, "", 0);
+  }
+
+  // The first number whose value overflows a double, as every float the schema reads would.
+  [[noreturn]] void fail_overflowing_number() const {
+    std::size_t best = std::string::npos;
+    std::string best_path;
+    for (const auto& [path, offset] : positions_.value) {
+      const char c = offset < text_.size() ? text_[offset] : ' ';
+      if (c != '-' && !(c >= '0' && c <= '9')) continue;
+      const double d = std::strtod(text_.c_str() + offset, nullptr);
+      if (std::isfinite(d) || offset >= best) continue;
+      best = offset;
+      best_path = path;
+    }
+    if (best == std::string::npos) throw Error(name_ + ": a number is out of range");
+    std::size_t end = best;
+    while (end < text_.size() && std::string_view(",]} \t\r\n").find(text_[end]) == std::string_view::npos) ++end;
+    fail_at(best, best_path, text_.substr(best, end - best) + " is out of range for a float (at most about 3.4e38)");
+  }
+
+  std::string where(std::size_t offset) const {
+    offset = std::min(offset, text_.size());
+    const auto it = std::upper_bound(line_starts_.begin(), line_starts_.end(), offset);
+    const std::size_t line = std::size_t(it - line_starts_.begin());
+    const std::size_t start = *(it - 1);
+    std::size_t column = 1;
+    for (std::size_t k = start; k < offset; ++k)
+      if ((static_cast<unsigned char>(text_[k]) & 0xC0) != 0x80) ++column;  // not a UTF-8 continuation byte
+    return name_ + ":" + std::to_string(line) + ":" + std::to_string(column);
+  }
+
+  [[noreturn]] void fail_at(std::size_t offset, const std::string& path, const std::string& what) const {
+    std::string message = where(offset);
+    message += ": ";
+    message += path.empty() ? "top level" : path;
+    message += ": ";
+    message += what;
+    throw Error(message);
+  }
+  // At the value at `path`, naming `path`.
+  [[noreturn]] void fail(const std::string& path, const std::string& what) const {
+    const auto it = positions_.value.find(path);
+    fail_at(it == positions_.value.end() ? 0 : it->second, path, what);
+  }
+  // At the key of the member `member` of the object at `object_path`, naming the object.
+  [[noreturn]] void fail_key(const std::string& object_path, std::string_view member, const std::string& what) const {
+    const auto it = positions_.key.find(path_member(object_path, member));
+    if (it == positions_.key.end()) fail(object_path, what);
+    fail_at(it->second, object_path, what);
+  }
+
+  // ---- the position scanner (on text nlohmann has accepted) -------------------------------
+
+  void skip_space(std::size_t& i) const {
+    while (i < text_.size() && (text_[i] == ' ' || text_[i] == '\t' || text_[i] == '\n' || text_[i] == '\r')) ++i;
+  }
+  // From the opening quote to just past the closing one; the decoded text.
+  std::string scan_string(std::size_t& i) const {
+    const std::size_t begin = i++;
+    bool escaped = false;
+    while (i < text_.size() && text_[i] != '"') {
+      if (text_[i] == '\\') {
+        escaped = true;
+        ++i;  // the escaped character, which may be a quote
+      }
+      ++i;
+    }
+    ++i;
+    if (!escaped) return text_.substr(begin + 1, i - begin - 2);
+    return json::parse(text_.substr(begin, i - begin)).get<std::string>();  // escapes, as nlohmann decodes them
+  }
+  void scan_value(std::size_t& i, const std::string& path, int depth) {
+    skip_space(i);
+    positions_.value.emplace(path, i);
+    if (depth > kMaxDepth) fail(path, "nested more than " + std::to_string(kMaxDepth) + " levels deep");
+    if (i >= text_.size()) return;
+    const char c = text_[i];
+    if (c == '{') {
+      ++i;
+      std::set<std::string> seen;
+      for (;;) {
+        skip_space(i);
+        if (i >= text_.size() || text_[i] == '}') break;
+        if (text_[i] == ',') {
+          ++i;
+          continue;
+        }
+        const std::size_t key_at = i;
+        const std::string key = scan_string(i);
+        const std::string member = path_member(path, key);
+        // nlohmann keeps the last of two equal keys without a word: a duplicate is a mistake.
+        if (!seen.insert(key).second) fail_at(key_at, path, "duplicate key " + detail::in_quotes(key));
+        positions_.key.emplace(member, key_at);
+        skip_space(i);
+        ++i;  // ':'
+        scan_value(i, member, depth + 1);
+      }
+      ++i;
+    } else if (c == '[') {
+      ++i;
+      std::size_t index = 0;
+      for (;;) {
+        skip_space(i);
+        if (i >= text_.size() || text_[i] == ']') break;
+        if (text_[i] == ',') {
+          ++i;
+          continue;
+        }
+        scan_value(i, path_index(path, index++), depth + 1);
+      }
+      ++i;
+    } else if (c == '"') {
+      scan_string(i);
+    } else {
+      while (i < text_.size() && std::string_view(",]} \t\r\n").find(text_[i]) == std::string_view::npos) ++i;
+    }
+  }
+
+  // ---- checked reads ----------------------------------------------------------------------
+
+  // Every key of the object at `path` must be one of `allowed`.
+  void require_object(const json& j, const std::string& path, std::initializer_list<std::string_view> allowed) const {
+    if (!j.is_object()) fail(path, "expected an object, got " + describe(j));
+    // nlohmann keeps keys sorted: report the unknown key that comes first in the text.
+    std::string key;
+    std::size_t first = std::string::npos;
+    for (const auto& item : j.items()) {
+      if (std::find(allowed.begin(), allowed.end(), item.key()) != allowed.end()) continue;
+      const auto it = positions_.key.find(path_member(path, item.key()));
+      const std::size_t at = it == positions_.key.end() ? 0 : it->second;
+      if (first == std::string::npos || at < first) first = at, key = item.key();
+    }
+    if (first != std::string::npos) {
+      std::string what = "unknown key " + detail::in_quotes(key);
+      std::string_view best;
+      std::size_t best_distance = std::string::npos;
+      for (std::string_view a : allowed) {
+        const std::size_t d = edit_distance(key, a);
+        if (d < best_distance) best_distance = d, best = a;
+      }
+      if (!best.empty() && best_distance <= std::max<std::size_t>(2, best.size() / 3))
+        what += " (did you mean " + detail::in_quotes(best) + "?)";
+      else if (allowed.size() > 0)
+        what += " (keys here: " + quoted_list(allowed) + ")";
+      fail_key(path, key, what);
+    }
+  }
+  void require_key(const json& j, const std::string& path, const char* key) const {
+    if (!j.contains(key)) fail(path, "missing required key " + detail::in_quotes(key));
+  }
+
+  float read_float(const json& j, const std::string& path) const {
+    if (!j.is_number()) fail(path, std::string("expected a number, got ") + describe(j));
+    const double d = j.get<double>();
+    if (!std::isfinite(d) || std::abs(d) > double(FLT_MAX))
+      fail(path, j.dump() + " is out of range for a float (at most about 3.4e38)");
+    return float(d);
+  }
+  float read_float(const json& j, const std::string& path, double lo, double hi, const char* range) const {
+    const float f = read_float(j, path);
+    if (!(f >= lo && f <= hi)) fail(path, std::string("must be ") + range + ", got " + j.dump());
+    return f;
+  }
+  float read_positive(const json& j, const std::string& path) const {
+    const float f = read_float(j, path);
+    if (!(f > 0)) fail(path, "must be greater than 0, got " + j.dump());
+    return f;
+  }
+  int read_int(const json& j, const std::string& path, long long lo, long long hi) const {
+    if (!j.is_number_integer()) fail(path, std::string("expected an integer, got ") + describe(j));
+    // nlohmann stores a non-negative integer as unsigned, a negative one as signed.
+    const bool in_range = j.is_number_unsigned()
+                              ? j.get<unsigned long long>() <= static_cast<unsigned long long>(hi) &&
+                                    static_cast<long long>(j.get<unsigned long long>()) >= lo
+                              : (j.get<long long>() >= lo && j.get<long long>() <= hi);
+    if (!in_range) fail(path, "must be " + std::to_string(lo) + " to " + std::to_string(hi) + ", got " + j.dump());
+    return int(j.get<long long>());
+  }
+  bool read_bool(const json& j, const std::string& path) const {
+    if (!j.is_boolean()) fail(path, std::string("expected true or false, got ") + describe(j));
+    return j.get<bool>();
+  }
+  std::string read_string(const json& j, const std::string& path) const {
+    if (!j.is_string()) fail(path, std::string("expected a string, got ") + describe(j));
+    return j.get<std::string>();
+  }
+  std::string read_file_name(const json& j, const std::string& path) const {
+    std::string s = read_string(j, path);
+    if (s.empty()) fail(path, "expected a file name, got an empty string");
+    return s;
+  }
+  // Exactly n numbers.
+  std::vector<float> read_numbers(const json& j, const std::string& path, std::size_t n, const char* what) const {
+    if (!j.is_array() || j.size() != n)
+      fail(path, std::string("expected ") + what + ", got " +
+                     (j.is_array() ? "an array of " + std::to_string(j.size()) : std::string(describe(j))));
+    std::vector<float> out;
+    for (std::size_t i = 0; i < n; ++i) out.push_back(read_float(j[i], path_index(path, i)));
+    return out;
+  }
+  vec3 read_vec3(const json& j, const std::string& path) const {
+    const std::vector<float> v = read_numbers(j, path, 3, "an array of 3 numbers [x, y, z]");
+    return {v[0], v[1], v[2]};
+  }
+  vec3 read_color(const json& j, const std::string& path) const {
+    const std::vector<float> v = read_numbers(j, path, 3, "a colour: an array of 3 numbers [r, g, b]");
+    for (std::size_t i = 0; i < 3; ++i)
+      if (v[i] < 0) fail(path_index(path, i), "a colour is never negative, got " + j[i].dump());
+    return {v[0], v[1], v[2]};
+  }
+  vec4 read_rgba(const json& j, const std::string& path) const {
+    if (!j.is_array() || (j.size() != 3 && j.size() != 4))
+      fail(path, "expected a colour: [r, g, b] or [r, g, b, a], got " +
+                     (j.is_array() ? "an array of " + std::to_string(j.size()) : std::string(describe(j))));
+    vec4 c(0, 0, 0, 1);
+    for (std::size_t i = 0; i < j.size(); ++i) {
+      c[int(i)] = read_float(j[i], path_index(path, i));
+      if (c[int(i)] < 0) fail(path_index(path, i), "a colour is never negative, got " + j[i].dump());
+    }
+    return c;
+  }
+
+  template <class Enum, std::size_t N>
+  Enum read_enum(const json& j, const std::string& path, const std::pair<const char*, Enum> (&names)[N]) const {
+    const std::string s = read_string(j, path);
+    std::string list;
+    for (const auto& [n, e] : names) {
+      if (s == n) return e;
+      if (!list.empty()) list += ", ";
+      list += n;
+    }
+    fail(path, "unknown value " + detail::in_quotes(s) + " (one of: " + list + ")");
+  }
+
+  // ---- the schema -------------------------------------------------------------------------
+
+  void read_scene(const json& j, Scene& scene) const {
+    require_object(j, "", {"description", "camera", "lights", "objects", "render", "outputs"});
+    if (j.contains("description")) read_string(j["description"], "description");
+    if (j.contains("camera")) scene.camera = read_camera(j["camera"], "camera");
+    if (j.contains("lights")) scene.lights = read_lights(j["lights"], "lights");
+    if (j.contains("objects")) {
+      const json& objects = j["objects"];
+      if (!objects.is_array()) fail("objects", "expected an array of objects, got " + describe(objects));
+      for (std::size_t i = 0; i < objects.size(); ++i)
+        scene.objects.push_back(read_object(objects[i], path_index("objects", i)));
+    }
+    if (j.contains("render")) scene.settings = read_settings(j["render"], "render");
+    if (j.contains("outputs")) {
+      const json& outputs = j["outputs"];
+      if (!outputs.is_array()) fail("outputs", "expected an array of outputs, got " + describe(outputs));
+      for (std::size_t i = 0; i < outputs.size(); ++i) {
+        const std::string p = path_index("outputs", i);
+        SceneOutput out = read_output(outputs[i], p);
+        for (const SceneOutput& before : scene.outputs)
+          if (before.path == out.path)
+            fail(p, "writes " + detail::in_quotes(out.path.string()) + ", as an earlier output does");
+        scene.outputs.push_back(std::move(out));
+      }
+    }
+  }
+
+  Camera read_camera(const json& j, const std::string& path) const {
+    require_object(j, path, {"eye", "target", "up", "fov_y", "orthographic", "height", "near", "far"});
+    Camera c;
+    if (j.contains("orthographic")) c.orthographic = read_bool(j["orthographic"], path_member(path, "orthographic"));
+    if (j.contains("eye")) c.eye = read_vec3(j["eye"], path_member(path, "eye"));
+    if (j.contains("target")) c.target = read_vec3(j["target"], path_member(path, "target"));
+    if (j.contains("up")) c.up = read_vec3(j["up"], path_member(path, "up"));
+    if (j.contains("fov_y")) {
+      if (c.orthographic) fail_key(path, "fov_y", "'fov_y' is for perspective cameras; an orthographic one has 'height'");
+      c.fov_y_degrees = read_float(j["fov_y"], path_member(path, "fov_y"));
+      if (!(c.fov_y_degrees > 0 && c.fov_y_degrees < 180))
+        fail(path_member(path, "fov_y"), "must be between 0 and 180 degrees (exclusive), got " + j["fov_y"].dump());
+    }
+    if (j.contains("height")) {
+      if (!c.orthographic) fail_key(path, "height", "'height' is for orthographic cameras (\"orthographic\": true)");
+      c.ortho_height = read_positive(j["height"], path_member(path, "height"));
+    }
+    if (j.contains("near")) c.near = read_float(j["near"], path_member(path, "near"));
+    if (j.contains("far")) c.far = read_float(j["far"], path_member(path, "far"));
+    if (!c.orthographic && !(c.near > 0))
+      fail(j.contains("near") ? path_member(path, "near") : path,
+           "a perspective camera needs near > 0, got " + std::to_string(c.near));
+    if (!(c.far > c.near))
+      fail(j.contains("far") ? path_member(path, "far") : path_member(path, "near"),
+           "needs far > near, got near " + std::to_string(c.near) + " and far " + std::to_string(c.far));
+    // glm::lookAt divides by |target − eye| and |(target − eye) × up|: both must be non-zero.
+    const vec3 forward = c.target - c.eye;
+    if (!(glm::length(forward) > 0))
+      fail(j.contains("target") ? path_member(path, "target") : path, "the eye and the target are the same point");
+    const vec3 side = glm::cross(forward / glm::length(forward), c.up);
+    if (!(glm::length(side) > 1e-6f * std::max(glm::length(c.up), 1e-30f)))
+      fail(j.contains("up") ? path_member(path, "up") : path,
+           "'up' must not be zero or parallel to the view direction (target − eye)");
+    return c;
+  }
+
+  Lights read_lights(const json& j, const std::string& path) const {
+    require_object(j, path, {"ambient", "points", "directionals"});
+    Lights lights;
+    if (j.contains("ambient")) lights.ambient = read_color(j["ambient"], path_member(path, "ambient"));
+    if (j.contains("points")) {
+      const std::string p = path_member(path, "points");
+      const json& points = j["points"];
+      if (!points.is_array()) fail(p, "expected an array of point lights, got " + describe(points));
+      for (std::size_t i = 0; i < points.size(); ++i) {
+        const std::string lp = path_index(p, i);
+        const json& l = points[i];
+        require_object(l, lp, {"position", "color", "attenuation"});
+        PointLight light;
+        if (l.contains("position")) light.position = read_vec3(l["position"], path_member(lp, "position"));
+        if (l.contains("color")) light.color = read_color(l["color"], path_member(lp, "color"));
+        if (l.contains("attenuation")) {
+          const std::string ap = path_member(lp, "attenuation");
+          const std::vector<float> a =
+              read_numbers(l["attenuation"], ap, 3, "an array of 3 numbers [constant, linear, quadratic]");
+          for (std::size_t k = 0; k < 3; ++k)
+            if (a[k] < 0) fail(path_index(ap, k), "attenuation coefficients are never negative, got " + l["attenuation"][k].dump());
+          if (!(a[0] + a[1] + a[2] > 0)) fail(ap, "at least one coefficient must be greater than 0");
+          light.constant = a[0], light.linear = a[1], light.quadratic = a[2];
+        }
+        lights.points.push_back(light);
+      }
+    }
+    if (j.contains("directionals")) {
+      const std::string p = path_member(path, "directionals");
+      const json& dirs = j["directionals"];
+      if (!dirs.is_array()) fail(p, "expected an array of directional lights, got " + describe(dirs));
+      for (std::size_t i = 0; i < dirs.size(); ++i) {
+        const std::string lp = path_index(p, i);
+        const json& l = dirs[i];
+        require_object(l, lp, {"direction", "color"});
+        DirectionalLight light;
+        if (l.contains("direction")) {
+          light.direction = read_vec3(l["direction"], path_member(lp, "direction"));
+          if (light.direction == vec3(0)) fail(path_member(lp, "direction"), "a direction must not be [0, 0, 0]");
+        }
+        if (l.contains("color")) light.color = read_color(l["color"], path_member(lp, "color"));
+        lights.directionals.push_back(light);
+      }
+    }
+    return lights;
+  }
+
+  SceneObject read_object(const json& j, const std::string& path) const {
+    require_object(j, path, {"name", "mesh", "transform", "material"});
+    require_key(j, path, "mesh");
+    SceneObject o;
+    if (j.contains("name")) o.name = read_string(j["name"], path_member(path, "name"));
+    o.mesh = read_mesh(j["mesh"], path_member(path, "mesh"));
+    if (j.contains("transform")) o.transform = read_transform(j["transform"], path_member(path, "transform"));
+    if (j.contains("material")) o.material = read_material(j["material"], path_member(path, "material"));
+    return o;
+  }
+
+  MeshSource read_mesh(const json& j, const std::string& path) const {
+    static constexpr const char* kShapes = "'cube', 'quad', 'sphere', 'plane' or 'torus'";
+    if (j.is_string()) {  // "mesh": "sphere" is the shape with its defaults
+      const std::string s = j.get<std::string>();
+      if (s == "cube") return ShapeCube{};
+      if (s == "quad") return ShapeQuad{};
+      if (s == "sphere") return ShapeSphere{};
+      if (s == "plane") return ShapePlane{};
+      if (s == "torus") return ShapeTorus{};
+      fail(path, "unknown shape " + detail::in_quotes(s) + " (" + kShapes + "; a mesh file is {\"file\": \"...\"})");
+    }
+    if (!j.is_object()) fail(path, "expected a shape name or an object {\"shape\": ...} or {\"file\": ...}, got " + describe(j));
+    if (j.contains("file")) {
+      if (j.contains("shape")) fail_key(path, "shape", "give 'shape' or 'file', not both");
+      require_object(j, path, {"file"});
+      const std::string p = path_member(path, "file");
+      const std::string file = read_file_name(j["file"], p);
+      std::string ext = std::filesystem::path(file).extension().string();
+      std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+      if (ext != ".obj" && ext != ".gltf" && ext != ".glb")
+        fail(p, "a mesh file is .obj, .gltf or .glb, got " + detail::in_quotes(file));
+      return MeshFile{file};
+    }
+    if (!j.contains("shape")) fail(path, "missing required key 'shape' (" + std::string(kShapes) + ") or 'file'");
+    const std::string sp = path_member(path, "shape");
+    const std::string shape = read_string(j["shape"], sp);
+    const auto divisions = [&](const char* key, int lo, int fallback) {
+      return j.contains(key) ? read_int(j[key], path_member(path, key), lo, kMaxShapeDivisions) : fallback;
+    };
+    const auto size = [&](const char* key, float fallback) {
+      return j.contains(key) ? read_positive(j[key], path_member(path, key)) : fallback;
+    };
+    if (shape == "cube") {
+      require_object(j, path, {"shape", "half_extent"});
+      return ShapeCube{.half_extent = size("half_extent", 1.0f)};
+    }
+    if (shape == "quad") {
+      require_object(j, path, {"shape"});
+      return ShapeQuad{};
+    }
+    if (shape == "sphere") {
+      require_object(j, path, {"shape", "segments", "rings", "radius"});
+      return ShapeSphere{.segments = divisions("segments", 3, 32), .rings = divisions("rings", 2, 16),
+                         .radius = size("radius", 1.0f)};
+    }
+    if (shape == "plane") {
+      require_object(j, path, {"shape", "nx", "nz", "half_extent"});
+      return ShapePlane{.nx = divisions("nx", 1, 1), .nz = divisions("nz", 1, 1), .half_extent = size("half_extent", 1.0f)};
+    }
+    if (shape == "torus") {
+      require_object(j, path, {"shape", "major", "minor", "segments", "sides"});
+      return ShapeTorus{.major = size("major", 1.0f), .minor = size("minor", 0.35f),
+                        .segments = divisions("segments", 3, 48), .sides = divisions("sides", 3, 24)};
+    }
+    fail(sp, "unknown shape " + detail::in_quotes(shape) + " (" + kShapes + ")");
+  }
+
+  Transform read_transform(const json& j, const std::string& path) const {
+    require_object(j, path, {"translate", "rotate", "scale", "matrix"});
+    Transform t;
+    if (j.contains("matrix")) {
+      for (const char* other : {"translate", "rotate", "scale"})
+        if (j.contains(other))
+          fail_key(path, other, "give either 'matrix' or translate/rotate/scale, not both");
+      const std::string p = path_member(path, "matrix");
+      const std::vector<float> m = read_numbers(j["matrix"], p, 16, "16 numbers (a 4x4 matrix, column by column)");
+      mat4 matrix;
+      for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) matrix[c][r] = m[std::size_t(c * 4 + r)];
+      // Normals transform by the inverse transpose (normal_matrix): a singular matrix has none.
+      if (!(std::abs(glm::determinant(mat3(matrix))) > 0))
+        fail(p, "the upper-left 3x3 is singular (determinant 0): normals cannot be transformed");
+      t.matrix = matrix;
+      return t;
+    }
+    if (j.contains("translate")) t.translate = read_vec3(j["translate"], path_member(path, "translate"));
+    if (j.contains("rotate")) t.rotate_degrees = read_vec3(j["rotate"], path_member(path, "rotate"));
+    if (j.contains("scale")) {
+      const std::string p = path_member(path, "scale");
+      const json& s = j["scale"];
+      if (s.is_number()) {
+        t.scale = vec3(read_float(s, p));
+      } else if (s.is_array()) {
+        t.scale = read_vec3(s, p);
+      } else {
+        fail(p, "expected a number or an array of 3 numbers [x, y, z], got " + describe(s));
+      }
+      if (t.scale.x == 0 || t.scale.y == 0 || t.scale.z == 0)
+        fail(p, "a scale of 0 flattens the object and leaves its normals undefined");
+    }
+    return t;
+  }
+
+  static constexpr std::pair<const char*, ShadingModel> kShadingModels[] = {
+      {"unlit", ShadingModel::unlit},
+      {"flat", ShadingModel::flat},
+      {"gouraud", ShadingModel::gouraud},
+      {"phong", ShadingModel::phong},
+      {"normal_mapped", ShadingModel::normal_mapped},
+  };
+  static constexpr std::pair<const char*, Specular> kSpeculars[] = {
+      {"none", Specular::none}, {"phong", Specular::phong}, {"blinn_phong", Specular::blinn_phong}};
+  static constexpr std::pair<const char*, NormalMapConvention> kConventions[] = {
+      {"opengl", NormalMapConvention::opengl}, {"directx", NormalMapConvention::directx}};
+  static constexpr std::pair<const char*, TangentMethod> kTangentMethods[] = {
+      {"lecture", TangentMethod::lecture}, {"mikktspace", TangentMethod::mikktspace}};
+  static constexpr std::pair<const char*, Cull> kCulls[] = {{"none", Cull::none}, {"back", Cull::back}, {"front", Cull::front}};
+  static constexpr std::pair<const char*, Filter> kFilters[] = {{"nearest", Filter::nearest}, {"linear", Filter::linear}};
+  static constexpr std::pair<const char*, MipFilter> kMipFilters[] = {
+      {"none", MipFilter::none}, {"nearest", MipFilter::nearest}, {"linear", MipFilter::linear}};
+  static constexpr std::pair<const char*, Wrap> kWraps[] = {{"repeat", Wrap::repeat},
+                                                            {"mirrored_repeat", Wrap::mirrored_repeat},
+                                                            {"clamp_to_edge", Wrap::clamp_to_edge},
+                                                            {"clamp_to_border", Wrap::clamp_to_border}};
+  static constexpr std::pair<const char*, View> kViews[] = {
+      {"color", View::color},         {"depth", View::depth},         {"normals", View::normals},
+      {"tangents", View::tangents},   {"bitangents", View::bitangents}, {"handedness", View::handedness},
+      {"uvs", View::uvs},             {"mip_level", View::mip_level}, {"overdraw", View::overdraw},
+      {"triangle_ids", View::triangle_ids}, {"wireframe", View::wireframe}};
+
+  MaterialDesc read_material(const json& j, const std::string& path) const {
+    require_object(j, path,
+                   {"shading", "diffuse", "specular", "shininess", "specular_model", "base_color", "normal_map",
+                    "normal_map_convention", "height_map", "height_strength", "tangents", "cull"});
+    MaterialDesc m;
+    const auto member = [&](const char* key) { return path_member(path, key); };
+    if (j.contains("shading")) m.shading = read_enum(j["shading"], member("shading"), kShadingModels);
+    if (j.contains("diffuse")) m.material.diffuse = read_color(j["diffuse"], member("diffuse"));
+    if (j.contains("specular")) m.material.specular = read_color(j["specular"], member("specular"));
+    if (j.contains("shininess")) m.material.shininess = read_float(j["shininess"], member("shininess"), 0, 1e6, "0 to 1e6");
+    if (j.contains("specular_model"))
+      m.material.specular_model = read_enum(j["specular_model"], member("specular_model"), kSpeculars);
+    if (j.contains("base_color")) m.base_color = read_texture(j["base_color"], member("base_color"));
+    if (j.contains("normal_map")) m.normal_map = read_texture(j["normal_map"], member("normal_map"));
+    if (j.contains("height_map")) m.height_map = read_texture(j["height_map"], member("height_map"));
+    if (j.contains("normal_map_convention"))
+      m.normal_map_convention = read_enum(j["normal_map_convention"], member("normal_map_convention"), kConventions);
+    if (j.contains("height_strength")) m.height_strength = read_float(j["height_strength"], member("height_strength"));
+    if (j.contains("tangents")) m.tangents = read_enum(j["tangents"], member("tangents"), kTangentMethods);
+    if (j.contains("cull")) m.cull = read_enum(j["cull"], member("cull"), kCulls);
+
+    // A map only the normal-mapping shader reads is a mistake anywhere else, and that shader
+    // needs a map.
+    const std::string shading = std::string("shading is ") + detail::in_quotes(shading_model_name(m.shading));
+    for (const char* key : {"normal_map", "height_map"})
+      if (j.contains(key) && m.shading != ShadingModel::normal_mapped)
+        fail_key(path, key,
+                 detail::in_quotes(key) + " needs \"shading\": \"normal_mapped\" (" + shading + ")");
+    if (m.shading == ShadingModel::normal_mapped && !m.normal_map && !m.height_map)
+      fail(member("shading"), "'normal_mapped' needs a 'normal_map' or a 'height_map'");
+    if (m.normal_map && m.height_map)
+      fail_key(path, "height_map", "give a 'normal_map' or a 'height_map', not both");
+    if (j.contains("normal_map_convention") && !m.normal_map)
+      fail_key(path, "normal_map_convention", "'normal_map_convention' applies to a 'normal_map', and there is none");
+    if (j.contains("height_strength") && !m.height_map)
+      fail_key(path, "height_strength", "'height_strength' applies to a 'height_map', and there is none");
+    return m;
+  }
+
+  TextureSlot read_texture(const json& j, const std::string& path) const {
+    TextureSlot slot;
+    if (j.is_string()) {
+      slot.path = read_file_name(j, path);
+      return slot;
+    }
+    if (!j.is_object()) fail(path, "expected a file name or {\"file\": ..., \"sampler\": {...}}, got " + describe(j));
+    require_object(j, path, {"file", "sampler"});
+    require_key(j, path, "file");
+    slot.path = read_file_name(j["file"], path_member(path, "file"));
+    if (j.contains("sampler")) slot.sampler = read_sampler(j["sampler"], path_member(path, "sampler"));
+    return slot;
+  }
+
+  SamplerState read_sampler(const json& j, const std::string& path) const {
+    require_object(j, path, {"filter", "mag", "min", "mip", "wrap", "anisotropy", "lod_bias", "min_lod", "max_lod", "border"});
+    SamplerState s;
+    const auto member = [&](const char* key) { return path_member(path, key); };
+    if (j.contains("filter")) {  // a preset, which mag, min and mip then refine
+      const std::string p = member("filter");
+      const std::string f = read_string(j["filter"], p);
+      if (f == "nearest") {
+        s.mag_filter = s.min_filter = Filter::nearest, s.mip_filter = MipFilter::none;
+      } else if (f == "bilinear") {
+        s.mag_filter = s.min_filter = Filter::linear, s.mip_filter = MipFilter::none;
+      } else if (f == "trilinear") {
+        s.mag_filter = s.min_filter = Filter::linear, s.mip_filter = MipFilter::linear;
+      } else {
+        fail(p, "unknown filter " + detail::in_quotes(f) + " (one of: nearest, bilinear, trilinear)");
+      }
+    }
+    if (j.contains("mag")) s.mag_filter = read_enum(j["mag"], member("mag"), kFilters);
+    if (j.contains("min")) s.min_filter = read_enum(j["min"], member("min"), kFilters);
+    if (j.contains("mip")) s.mip_filter = read_enum(j["mip"], member("mip"), kMipFilters);
+    if (j.contains("wrap")) {
+      const std::string p = member("wrap");
+      const json& w = j["wrap"];
+      if (w.is_string()) {
+        s.wrap_u = s.wrap_v = read_enum(w, p, kWraps);
+      } else if (w.is_array() && w.size() == 2) {
+        s.wrap_u = read_enum(w[0], path_index(p, 0), kWraps);
+        s.wrap_v = read_enum(w[1], path_index(p, 1), kWraps);
+      } else {
+        fail(p, "expected a wrap mode or two [u, v], got " +
+                    (w.is_array() ? "an array of " + std::to_string(w.size()) : std::string(describe(w))));
+      }
+    }
+    if (j.contains("anisotropy")) s.max_anisotropy = read_int(j["anisotropy"], member("anisotropy"), 1, kMaxAnisotropy);
+    if (j.contains("lod_bias")) s.lod_bias = read_float(j["lod_bias"], member("lod_bias"), -1000, 1000, "-1000 to 1000");
+    if (j.contains("min_lod")) s.min_lod = read_float(j["min_lod"], member("min_lod"), -1000, 1000, "-1000 to 1000");
+    if (j.contains("max_lod")) s.max_lod = read_float(j["max_lod"], member("max_lod"), -1000, 1000, "-1000 to 1000");
+    if (!(s.min_lod <= s.max_lod))
+      fail(j.contains("max_lod") ? member("max_lod") : member("min_lod"), "needs min_lod <= max_lod");
+    if (j.contains("border")) s.border_color = read_rgba(j["border"], member("border"));
+    return s;
+  }
+
+  RenderSettings read_settings(const json& j, const std::string& path) const {
+    require_object(j, path, {"width", "height", "samples", "threads", "background", "depth_test"});
+    RenderSettings s;
+    const auto member = [&](const char* key) { return path_member(path, key); };
+    if (j.contains("width")) s.width = read_int(j["width"], member("width"), 1, kMaxImageSide);
+    if (j.contains("height")) s.height = read_int(j["height"], member("height"), 1, kMaxImageSide);
+    if (j.contains("samples")) {
+      const json& v = j["samples"];
+      const bool ok = v.is_number_integer() &&
+                      (v == 1 || v == 4 || v == 16 || v == 64);
+      if (!ok) fail(member("samples"), "must be 1, 4, 16 or 64 (samples per pixel), got " + describe(v));
+      s.samples = v.get<int>();
+    }
+    if (j.contains("threads")) s.threads = read_int(j["threads"], member("threads"), 0, kMaxThreads);
+    if (j.contains("background")) s.background = read_rgba(j["background"], member("background"));
+    if (j.contains("depth_test")) s.depth_test = read_bool(j["depth_test"], member("depth_test"));
+    return s;
+  }
+
+  SceneOutput read_output(const json& j, const std::string& path) const {
+    SceneOutput out;
+    std::string file_path = path;
+    if (j.is_string()) {
+      out.path = read_file_name(j, path);
+    } else {
+      require_object(j, path, {"file", "view"});
+      require_key(j, path, "file");
+      file_path = path_member(path, "file");
+      out.path = read_file_name(j["file"], file_path);
+      if (j.contains("view")) out.view = read_enum(j["view"], path_member(path, "view"), kViews);
+    }
+    // save_image's formats, checked now rather than after a long render.
+    std::string ext = out.path.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    static constexpr std::string_view kFormats[] = {".png", ".jpg", ".jpeg", ".tga", ".bmp", ".exr", ".tif", ".tiff"};
+    if (std::find(std::begin(kFormats), std::end(kFormats), ext) == std::end(kFormats))
+      fail(file_path, "an image file is .png, .jpg, .jpeg, .tga, .bmp, .exr, .tif or .tiff, got " +
+                          detail::in_quotes(out.path.string()));
+    return out;
+  }
+
+  const std::string& text_;
+  std::string name_;
+  std::vector<std::size_t> line_starts_;
+  Positions positions_;
+};
+
+}  // namespace
+
+Scene parse_scene(const std::string& text, const std::string& name, const std::filesystem::path& base_dir) {
+  return Parser(text, name).parse(base_dir);
+}
+
+Scene load_scene(const std::filesystem::path& path) {
+  const std::string name = path.string();
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw Error(name + ": is a folder, not a scene file");
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (ec) throw Error(name + ": cannot read the scene file: " + ec.message());
+  if (size > kMaxSceneBytes)
+    throw Error(name + ": the scene file is " + std::to_string(size) + " bytes; at most " +
+                std::to_string(kMaxSceneBytes) + " (64 MiB) are read");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(name + ": cannot open the scene file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw Error(name + ": cannot read the scene file");
+  return parse_scene(text.str(), name, path.parent_path());
 }
 
 }  // namespace glass

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "../math.hpp"
+#include "../pipeline/counters.hpp"
 #include "lights.hpp"
 
 namespace glass {
@@ -64,7 +65,9 @@ inline float attenuation(const PointLight& light, float d) {
 
 // One light's term, before its radiance: diffuse·lambert + specular·lobe, for unit n, l, v
 // in any one space (world space in shade(), tangent space in the normal-mapping shader).
+// Counted as one lighting evaluation (counters.hpp).
 inline vec3 reflected(const Material& m, vec3 n, vec3 l, vec3 v) {
+  ++counters().lighting_evaluations;
   float spec = 0;
   if (m.specular_model == Specular::phong) spec = phong_specular(n, l, v, m.shininess);
   if (m.specular_model == Specular::blinn_phong) spec = blinn_phong_specular(n, l, v, m.shininess);

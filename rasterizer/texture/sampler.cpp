@@ -4,6 +4,9 @@
 #include <cmath>
 #include <limits>
 
+#include "../pipeline/counters.hpp"
+#include "../pipeline/trace.hpp"
+
 namespace glass {
 
 namespace {
@@ -25,8 +28,19 @@ float reduce(float u, Wrap wrap) {
 }
 
 vec4 fetch(const MipLevel& level, int i, int j, const SamplerState& s) {
+  ++counters().texels_fetched;
   const int a = wrap_index(i, level.width, s.wrap_u), b = wrap_index(j, level.height, s.wrap_v);
   return (a < 0 || b < 0) ? s.border_color : level.texel(a, b);
+}
+
+// For a traced fragment: one texel a sample read, with its weight in that level's filter:
+// [level width, level height, i, j (wrapped; −1 = border), weight, r, g, b, a].
+void trace_texel(const MipLevel& level, int i, int j, float weight, const SamplerState& s) {
+  const int a = wrap_index(i, level.width, s.wrap_u), b = wrap_index(j, level.height, s.wrap_v);
+  const vec4 c = (a < 0 || b < 0) ? s.border_color : level.texel(a, b);
+  const float values[9] = {float(level.width), float(level.height), float(a < 0 || b < 0 ? -1 : a),
+                           float(a < 0 || b < 0 ? -1 : b), weight, c.r, c.g, c.b, c.a};
+  detail::record_trace(*detail::active_fragment_trace, "texel", values, 9);
 }
 
 SamplerState with_wraps(Wrap u, Wrap v) {
@@ -52,7 +66,10 @@ int wrap_index(int i, int size, Wrap wrap) {
 
 vec4 sample_nearest(const MipLevel& level, vec2 uv, const SamplerState& s) {
   const float u = reduce(uv.x, s.wrap_u), v = reduce(uv.y, s.wrap_v);
-  return fetch(level, int(std::floor(u * float(level.width))), int(std::floor(v * float(level.height))), s);
+  const int i = int(std::floor(u * float(level.width))), j = int(std::floor(v * float(level.height)));
+  if (tracing()) [[unlikely]]
+    trace_texel(level, i, j, 1.0f, s);
+  return fetch(level, i, j, s);
 }
 
 vec4 sample_bilinear(const MipLevel& level, vec2 uv, const SamplerState& s) {
@@ -61,6 +78,10 @@ vec4 sample_bilinear(const MipLevel& level, vec2 uv, const SamplerState& s) {
   const float x0 = std::floor(x), y0 = std::floor(y);
   const float fx = x - x0, fy = y - y0;
   const int i = int(x0), j = int(y0);
+  if (tracing()) [[unlikely]] {
+    trace_texel(level, i, j, (1 - fx) * (1 - fy), s), trace_texel(level, i + 1, j, fx * (1 - fy), s);
+    trace_texel(level, i, j + 1, (1 - fx) * fy, s), trace_texel(level, i + 1, j + 1, fx * fy, s);
+  }
   const vec4 bottom = fetch(level, i, j, s) * (1 - fx) + fetch(level, i + 1, j, s) * fx;
   const vec4 top = fetch(level, i, j + 1, s) * (1 - fx) + fetch(level, i + 1, j + 1, s) * fx;
   return bottom * (1 - fy) + top * fy;
@@ -119,15 +140,30 @@ float texture_lod(const Texture& t, const SamplerState& s, vec2 duv_dx, vec2 duv
   return clamp_lod(std::log2(footprint_texels(t, duv_dx, duv_dy)), s);
 }
 
-vec4 texture(const Sampler2D& sampler, vec2 uv) { return texture_lod(sampler, uv, 0.0f); }
+namespace {
 
-vec4 texture_lod(const Sampler2D& sampler, vec2 uv, float lod) {
+// One filtered read at level of detail `lod` (before bias and clamping): what texture_lod
+// does, without counting it as a sample (texture_grad's probes are one sample together).
+vec4 sample_at_lod(const Sampler2D& sampler, vec2 uv, float lod) {
   const SamplerState& s = sampler.state;
   const float lambda = clamp_lod(lod, s);
+  if (tracing()) [[unlikely]] {
+    trace("sample.uv", uv);
+    trace("sample.lod", lambda);
+  }
   if (lambda <= 0.0f)  // magnification (or the base level exactly)
     return s.mag_filter == Filter::nearest ? sample_nearest(sampler.texture->level(0), uv, s)
                                            : sample_bilinear(sampler.texture->level(0), uv, s);
   return minify(*sampler.texture, uv, lambda, s);
+}
+
+}  // namespace
+
+vec4 texture(const Sampler2D& sampler, vec2 uv) { return texture_lod(sampler, uv, 0.0f); }
+
+vec4 texture_lod(const Sampler2D& sampler, vec2 uv, float lod) {
+  ++counters().texture_samples;
+  return sample_at_lod(sampler, uv, lod);
 }
 
 // Anisotropic filtering as EXT_texture_filter_anisotropic describes it: with the
@@ -135,23 +171,24 @@ vec4 texture_lod(const Sampler2D& sampler, vec2 uv, float lod) {
 // N = min(ceil(P_max / P_min), max_anisotropy) probes spread evenly along the longer
 // axis, each filtered at λ = log2(P_max / N), and average them.
 vec4 texture_grad(const Sampler2D& sampler, vec2 uv, vec2 duv_dx, vec2 duv_dy) {
+  ++counters().texture_samples;
   const Texture& t = *sampler.texture;
   const SamplerState& s = sampler.state;
   const int max_aniso = std::clamp(s.max_anisotropy, 1, 16);
   const float px = length_in_texels(t, duv_dx), py = length_in_texels(t, duv_dy);
   if (max_aniso == 1 || s.mip_filter == MipFilter::none)
-    return texture_lod(sampler, uv, std::log2(std::max(px, py)));
+    return sample_at_lod(sampler, uv, std::log2(std::max(px, py)));
   const float p_max = std::max(px, py), p_min = std::min(px, py);
   const vec2 major = px >= py ? duv_dx : duv_dy;
   // A point footprint (both axes 0) needs one probe; a line (one axis 0) the most allowed.
   const float ratio = p_max == 0 ? 1.0f : p_min > 0 ? std::ceil(p_max / p_min) : float(max_aniso);
   const int n = std::isfinite(ratio) ? std::clamp(int(std::min(ratio, 16.0f)), 1, max_aniso) : max_aniso;
   const float lod = std::log2(p_max / float(n));
-  if (n == 1) return texture_lod(sampler, uv, lod);
+  if (n == 1) return sample_at_lod(sampler, uv, lod);
   vec4 sum(0);
   for (int k = 0; k < n; ++k) {
     const float offset = (float(k) + 0.5f) / float(n) - 0.5f;  // evenly over [−½, ½] of the major axis
-    sum += texture_lod(sampler, uv + offset * major, lod);
+    sum += sample_at_lod(sampler, uv + offset * major, lod);
   }
   return sum / float(n);
 }

@@ -1,5 +1,7 @@
 #include "texture.hpp"
 
+#include "../pipeline/counters.hpp"
+
 #include <algorithm>
 
 namespace glass {
@@ -22,6 +24,7 @@ const MipLevel& Texture::level(int n) const {
   std::call_once(state_->built, [this] {
     std::vector<MipLevel>& levels = state_->levels;
     for (int k = 1; k < level_count(); ++k) levels.push_back(downsample(levels.back()));
+    counters().mip_levels_built += std::uint64_t(level_count() - 1);
     state_->ready = true;
   });
   return state_->levels[std::size_t(std::min(n, level_count() - 1))];

@@ -16,6 +16,7 @@
 #include <optional>
 
 #include "../../geometry/mesh.hpp"
+#include "../../pipeline/counters.hpp"
 #include "../../pipeline/shader.hpp"
 #include "../../texture/sampler.hpp"
 
@@ -42,6 +43,7 @@ struct LitTextureShader {
   std::optional<vec4> fragment(const Fragment<Varyings>& f) const {
     vec3 light_weighting(1.0f);
     if (use_lighting) {
+      ++counters().lighting_evaluations;
       // GLSL leaves normalize(0) undefined (here it is NaN): a zero normal, or a light at the
       // shaded point, has no direction and adds no diffuse light. Otherwise the lecture's formula.
       const vec3 normal = f.varyings.transformed_normal, to_light = point_lighting_location - f.varyings.position;
