@@ -20,13 +20,13 @@
 namespace glass {
 
 struct TraceValue {
-  std::string name;
-  std::vector<float> value;  // 1 to 16 floats (a float, a vecN, a mat3 or mat4 column by column)
+  std::string name{};
+  std::vector<float> value{};  // 1 to 16 floats (a float, a vecN, a mat3 or mat4 column by column)
 };
 
 struct FragmentTrace {
   int draw = 0;                 // which draw of the trace (0, 1, ... in order)
-  std::string draw_label;       // what the caller called it (render(): the object's name)
+  std::string draw_label{};       // what the caller called it (render(): the object's name)
   std::uint64_t triangle = 0;   // index of the triangle in the draw's index list (gl_PrimitiveID)
   int fan_triangle = 0;         // which triangle of the clipped polygon's fan (0 when not clipped)
   std::array<vec4, 3> clip{};   // the triangle's clip-space positions, before clipping
@@ -36,17 +36,17 @@ struct FragmentTrace {
   vec3 screen_barycentrics{};           // λ: the edge values over twice the area
   vec3 perspective_barycentrics{};      // μ: λ weighted by 1/w (what varyings are interpolated with)
   float depth = 0;                      // the fragment's window depth
-  std::optional<float> stored_depth;    // the depth buffer before the test (none: no depth test)
+  std::optional<float> stored_depth{};    // the depth buffer before the test (none: no depth test)
   bool depth_passed = true;
-  std::vector<TraceValue> varyings;     // the interpolated varyings, member by member
-  std::vector<TraceValue> shader;       // trace() calls, in the order made
-  std::optional<vec4> color;            // what the shader returned (none: discarded or not shaded)
+  std::vector<TraceValue> varyings{};     // the interpolated varyings, member by member
+  std::vector<TraceValue> shader{};       // trace() calls, in the order made
+  std::optional<vec4> color{};            // what the shader returned (none: discarded or not shaded)
   bool written = false;                 // the colour reached the target
 };
 
 struct PixelTrace {
   ivec2 pixel{0, 0};
-  std::vector<FragmentTrace> fragments;
+  std::vector<FragmentTrace> fragments{};
   int draws = 0;  // draws recorded into this trace so far
 
   std::string to_text() const;  // readable, one fragment after another

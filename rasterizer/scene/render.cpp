@@ -1,9 +1,450 @@
 #include "render.hpp"
 
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <string>
+#include <type_traits>
+#include <utility>
+
+#include "../error.hpp"
+#include "../geometry/gltf.hpp"
+#include "../geometry/obj.hpp"
+#include "../geometry/shapes.hpp"
+#include "../shading/camera.hpp"
+#include "debug_views.hpp"
+#include "scene_shader.hpp"
+
 namespace glass {
 
-// Placeholder until the renderer lands.
-RenderResult render(const Scene&, const RenderOptions&) { throw Error("render: not built yet"); }
-RenderResult render_outputs(const Scene&, const RenderOptions&) { throw Error("render_outputs: not built yet"); }
+std::string variant_name(const Features& f) {
+  std::string name = shading_model_name(f.model);
+  if (f.textured) name += "+texture";
+  if (f.specular) name += "+specular";
+  if (f.point_lights) name += "+point";
+  if (f.directional_lights) name += "+directional";
+  return name;
+}
+
+namespace detail {
+namespace {
+
+double now_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+std::string where(const Scene& scene, std::size_t object) {
+  std::string s = scene.source_name.empty() ? "scene" : scene.source_name;
+  s += ": objects[" + std::to_string(object) + "]";
+  if (!scene.objects[object].name.empty()) s += " (" + detail::in_quotes(scene.objects[object].name) + ")";
+  return s;
+}
+
+std::filesystem::path resolve(const Scene& scene, const std::filesystem::path& p) {
+  return p.is_absolute() || scene.base_dir.empty() ? p : scene.base_dir / p;
+}
+
+bool has_tangents(const Mesh& mesh) {
+  for (const MeshVertex& v : mesh.vertices)
+    if (v.tangent != vec4(0)) return true;
+  return mesh.vertices.empty();
+}
+
+std::vector<std::shared_ptr<const Mesh>> load_meshes(const Scene& scene, std::size_t index) {
+  const SceneObject& object = scene.objects[index];
+  std::vector<std::shared_ptr<const Mesh>> meshes;
+  std::visit(
+      [&](const auto& source) {
+        using T = std::decay_t<decltype(source)>;
+        if constexpr (std::is_same_v<T, ShapeCube>) {
+          meshes.push_back(std::make_shared<const Mesh>(make_cube(source.half_extent)));
+        } else if constexpr (std::is_same_v<T, ShapeQuad>) {
+          meshes.push_back(std::make_shared<const Mesh>(make_quad()));
+        } else if constexpr (std::is_same_v<T, ShapeSphere>) {
+          meshes.push_back(std::make_shared<const Mesh>(make_uv_sphere(source.segments, source.rings, source.radius)));
+        } else if constexpr (std::is_same_v<T, ShapePlane>) {
+          meshes.push_back(std::make_shared<const Mesh>(make_plane(source.nx, source.nz, source.half_extent)));
+        } else if constexpr (std::is_same_v<T, ShapeTorus>) {
+          meshes.push_back(std::make_shared<const Mesh>(
+              make_torus(source.major, source.minor, source.segments, source.sides)));
+        } else if constexpr (std::is_same_v<T, MeshFile>) {
+          const std::filesystem::path path = resolve(scene, source.path);
+          const std::string ext = path.extension().string();
+          if (ext == ".obj" || ext == ".OBJ") {
+            for (ObjMesh& m : load_obj(path).meshes) meshes.push_back(std::make_shared<const Mesh>(std::move(m.mesh)));
+          } else if (ext == ".gltf" || ext == ".glb") {
+            // No MikkTSpace here: render() generates tangents only for materials that use them.
+            for (GltfMesh& m : load_gltf(path, {.tangents = GltfTangents::never}).meshes)
+              meshes.push_back(std::make_shared<const Mesh>(std::move(m.mesh)));
+          } else {
+            throw Error(where(scene, index) + ": mesh file " + detail::in_quotes(path.string()) +
+                        " is neither .obj nor .gltf/.glb");
+          }
+        } else {
+          if (!source) throw Error(where(scene, index) + ": the mesh pointer is null");
+          meshes.push_back(source);
+        }
+      },
+      object.mesh);
+  return meshes;
+}
+
+std::shared_ptr<const Texture> load_slot(const Scene& scene, const TextureSlot& slot, ColorRole role) {
+  if (slot.texture) return slot.texture;
+  return std::make_shared<const Texture>(load_texture(resolve(scene, slot.path), role));
+}
+
+// Textures shared by several materials are loaded once per render.
+struct TextureCache {
+  std::map<std::pair<std::string, int>, std::shared_ptr<const Texture>> loaded;
+  std::shared_ptr<const Texture> get(const Scene& scene, const TextureSlot& slot, ColorRole role, float height = 0,
+                                     bool is_height = false) {
+    if (slot.texture && !is_height) return slot.texture;
+    const std::string key = (slot.texture ? std::to_string(reinterpret_cast<std::uintptr_t>(slot.texture.get()))
+                                          : resolve(scene, slot.path).string()) +
+                            (is_height ? "#height" + std::to_string(height) : "");
+    auto& t = loaded[{key, int(role)}];
+    if (t) return t;
+    if (!is_height) return t = load_slot(scene, slot, role);
+    // A height map: the picture as loaded (rows top to bottom), turned into a normal map.
+    const Image heights = slot.texture ? Image() : load_image(resolve(scene, slot.path), ColorRole::data);
+    if (slot.texture) {
+      // An in-memory height texture: its level 0 back in image row order.
+      const Texture& src = *slot.texture;
+      Image img(src.width(), src.height());
+      for (int j = 0; j < src.height(); ++j)
+        for (int i = 0; i < src.width(); ++i) img.at(i, src.height() - 1 - j) = src.texel(i, j);
+      return t = std::make_shared<const Texture>(Texture(height_to_normal_map(img, height)));
+    }
+    return t = std::make_shared<const Texture>(Texture(height_to_normal_map(heights, height)));
+  }
+};
+
+void check_options(const Scene& scene, const RenderJob& job) {
+  const std::string name = scene.source_name.empty() ? "render" : scene.source_name;
+  if (job.width < 1 || job.height < 1 || job.width > kMaxViewportSize || job.height > kMaxViewportSize)
+    throw Error(name + ": image size " + std::to_string(job.width) + "x" + std::to_string(job.height) +
+                " is out of range (1 to " + std::to_string(kMaxViewportSize) + " per side)");
+  if (job.samples != 1 && job.samples != 4 && job.samples != 16 && job.samples != 64)
+    throw Error(name + ": samples must be 1, 4, 16 or 64 (a square grid per pixel); got " + std::to_string(job.samples));
+  if (std::int64_t(job.width) * job.factor > kMaxViewportSize || std::int64_t(job.height) * job.factor > kMaxViewportSize)
+    throw Error(name + ": " + std::to_string(job.width) + "x" + std::to_string(job.height) + " at " +
+                std::to_string(job.samples) + " samples needs a " + std::to_string(job.width * job.factor) + "x" +
+                std::to_string(job.height * job.factor) + " target, over the " + std::to_string(kMaxViewportSize) +
+                " limit per side");
+  const int threads = job.options.threads.value_or(scene.settings.threads);
+  if (threads < 0 || threads > 256)
+    throw Error(name + ": threads must be 0 (all cores) to 256; got " + std::to_string(threads));
+  if (job.options.trace_pixel) {
+    const ivec2 p = *job.options.trace_pixel;
+    if (p.x < 0 || p.y < 0 || p.x >= job.width || p.y >= job.height)
+      throw Error(name + ": traced pixel (" + std::to_string(p.x) + ", " + std::to_string(p.y) +
+                  ") is outside the " + std::to_string(job.width) + "x" + std::to_string(job.height) + " image");
+    if (job.samples != 1)
+      throw Error(name + ": a pixel trace follows one sample per pixel: render it with samples 1 (got " +
+                  std::to_string(job.samples) + ")");
+  }
+}
+
+void check_material(const Scene& scene, std::size_t i) {
+  const MaterialDesc& m = scene.objects[i].material;
+  const bool has_map = m.normal_map || m.height_map;
+  if (m.shading == ShadingModel::normal_mapped && !has_map)
+    throw Error(where(scene, i) + ": shading normal_mapped needs a normal_map or a height_map");
+  if (m.shading != ShadingModel::normal_mapped && has_map)
+    throw Error(where(scene, i) + ": a normal or height map needs shading normal_mapped (the material says " +
+                shading_model_name(m.shading) + ")");
+}
+
+}  // namespace
+
+std::unique_ptr<RenderJob> begin_render(const Scene& scene, const RenderOptions& options) {
+  auto job = std::make_unique<RenderJob>();
+  job->counters_at_start = counters();
+  job->start_seconds = now_seconds();
+  job->scene = &scene;
+  job->options = options;
+  job->width = options.width.value_or(scene.settings.width);
+  job->height = options.height.value_or(scene.settings.height);
+  job->samples = options.samples.value_or(scene.settings.samples);
+  job->factor = job->samples == 64 ? 8 : job->samples == 16 ? 4 : job->samples == 4 ? 2 : 1;
+  check_options(scene, *job);
+
+  TextureCache textures;
+  const bool view_needs_tangents =
+      options.view == View::tangents || options.view == View::bitangents || options.view == View::handedness;
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    check_material(scene, i);
+    const MaterialDesc& m = scene.objects[i].material;
+    PreparedObject o;
+    o.object = &scene.objects[i];
+    o.meshes = load_meshes(scene, i);
+    if (m.base_color)
+      o.base_color = Sampler2D{textures.get(scene, *m.base_color, ColorRole::color).get(), m.base_color->sampler};
+    if (m.normal_map)
+      o.normal_map = Sampler2D{textures.get(scene, *m.normal_map, ColorRole::data).get(), m.normal_map->sampler};
+    else if (m.height_map)
+      o.normal_map = Sampler2D{textures.get(scene, *m.height_map, ColorRole::data, m.height_strength, true).get(),
+                               m.height_map->sampler};
+    // Tangents only where a normal map will use them (or a tangent view shows them).
+    if (m.shading == ShadingModel::normal_mapped || (view_needs_tangents && o.normal_map)) {
+      for (auto& mesh : o.meshes) {
+        if (has_tangents(*mesh)) continue;
+        Mesh copy = *mesh;
+        generate_tangents(copy, m.tangents);
+        mesh = std::make_shared<const Mesh>(std::move(copy));
+      }
+    }
+    job->draws_total += o.meshes.size();
+    job->objects.push_back(std::move(o));
+  }
+  for (auto& [key, texture] : textures.loaded) job->textures.push_back(texture);  // the samplers point into these
+
+  job->view = scene.camera.view();
+  job->projection = scene.camera.projection(float(job->width) / float(job->height));
+  job->target = std::make_unique<RenderTarget>(job->width * job->factor, job->height * job->factor,
+                                               TargetOptions{.depth = scene.settings.depth_test});
+  const bool debug_view = options.view != View::color && options.view != View::wireframe;
+  job->target->clear(debug_view ? vec4(0, 0, 0, 0) : scene.settings.background);
+  if (options.trace_pixel) job->trace = PixelTrace{.pixel = *options.trace_pixel, .fragments = {}, .draws = 0};
+  return job;
+}
+
+}  // namespace detail
+}  // namespace glass
+
+namespace glass {
+namespace detail {
+
+ObjectContext object_context(const RenderJob& job, std::size_t object, std::size_t mesh) {
+  const PreparedObject& o = job.objects[object];
+  const mat4 model = o.object->transform.to_matrix();
+  return ObjectContext{.object = *o.object,
+                       .index = int(object),
+                       .mesh = *o.meshes[mesh],
+                       .model = model,
+                       .view = job.view,
+                       .projection = job.projection,
+                       .view_projection = job.projection * job.view,
+                       .normals = normal_matrix(model),
+                       .eye = job.scene->camera.eye,
+                       .lights = job.scene->lights,
+                       .material = o.object->material.material,
+                       .base_color = o.base_color,
+                       .normal_map = o.normal_map};
+}
+
+DrawOptions object_draw_options(RenderJob& job, std::size_t object) {
+  DrawOptions d;
+  d.cull = job.objects[object].object->material.cull;
+  d.depth_test = job.scene->settings.depth_test;
+  if (job.trace) {
+    d.trace = &*job.trace;
+    d.label = job.objects[object].object->name.c_str();
+  }
+  return d;
+}
+
+void draw_done(RenderJob& job, const DrawStats& stats) {
+  job.stats += stats;
+  ++job.draws_done;
+  if (job.options.progress && job.draws_total > 0)
+    job.options.progress(double(job.draws_done) / double(job.draws_total));
+}
+
+RenderResult finish_render(RenderJob& job) {
+  RenderResult r;
+  const RenderTarget& t = *job.target;
+  // The resolve: each output pixel the mean of its factor × factor samples (a box filter over
+  // the pixel's square, the samples at the centres of a regular grid of sub-pixels).
+  r.image = Image(job.width, job.height);
+  const int f = job.factor;
+  for (int y = 0; y < job.height; ++y)
+    for (int x = 0; x < job.width; ++x) {
+      if (f == 1) {
+        r.image.at(x, y) = t.color(x, y);
+        continue;
+      }
+      vec4 sum(0);
+      for (int j = 0; j < f; ++j)
+        for (int i = 0; i < f; ++i) sum += t.color(x * f + i, y * f + j);
+      r.image.at(x, y) = sum / float(f * f);
+    }
+  r.stats = job.stats;
+  r.trace = std::move(job.trace);
+  r.variants = std::move(job.variants);
+  r.counters = counters() - job.counters_at_start;
+  r.seconds = now_seconds() - job.start_seconds;
+  return r;
+}
+
+}  // namespace detail
+
+namespace {
+
+// Runtime features to a compile-time variant: fn(std::integral_constant<Features, F>) for the
+// one F equal to `f`. Unlit variants have no specular or lights, so those are not compiled.
+template <class Fn>
+void with_variant(const Features& f, Fn&& fn) {
+  const auto pick_bool = [](bool v, auto&& next) {
+    if (v) next(std::true_type{});
+    else next(std::false_type{});
+  };
+  const auto with_model = [&](auto&& next) {
+    switch (f.model) {
+      case ShadingModel::unlit: return next(std::integral_constant<ShadingModel, ShadingModel::unlit>{});
+      case ShadingModel::flat: return next(std::integral_constant<ShadingModel, ShadingModel::flat>{});
+      case ShadingModel::gouraud: return next(std::integral_constant<ShadingModel, ShadingModel::gouraud>{});
+      case ShadingModel::phong: return next(std::integral_constant<ShadingModel, ShadingModel::phong>{});
+      case ShadingModel::normal_mapped: return next(std::integral_constant<ShadingModel, ShadingModel::normal_mapped>{});
+    }
+  };
+  with_model([&](auto model) {
+    pick_bool(f.textured, [&](auto textured) {
+      pick_bool(f.specular, [&](auto specular) {
+        pick_bool(f.point_lights, [&](auto points) {
+          pick_bool(f.directional_lights, [&](auto directionals) {
+            constexpr Features F{decltype(model)::value, decltype(textured)::value, decltype(specular)::value,
+                                 decltype(points)::value, decltype(directionals)::value};
+            if constexpr (F.model != ShadingModel::unlit || (!F.specular && !F.point_lights && !F.directional_lights))
+              fn(std::integral_constant<Features, F>{});
+          });
+        });
+      });
+    });
+  });
+}
+
+Features features_of(const Scene& scene, const MaterialDesc& m) {
+  Features f;
+  f.model = m.shading;
+  f.textured = m.base_color.has_value();
+  if (m.shading != ShadingModel::unlit) {
+    f.specular = m.material.specular_model != Specular::none && m.material.specular != vec3(0);
+    f.point_lights = !scene.lights.points.empty();
+    f.directional_lights = !scene.lights.directionals.empty();
+  }
+  return f;
+}
+
+void draw_scene_materials(detail::RenderJob& job) {
+  for (std::size_t i = 0; i < job.objects.size(); ++i) {
+    const detail::PreparedObject& o = job.objects[i];
+    const Features features = features_of(*job.scene, o.object->material);
+    job.variants.push_back(variant_name(features));
+    for (std::size_t m = 0; m < o.meshes.size(); ++m) {
+      const ObjectContext c = detail::object_context(job, i, m);
+      with_variant(features, [&](auto variant) {
+        constexpr Features F = decltype(variant)::value;
+        SceneShader<F> shader;
+        shader.model = c.model;
+        shader.view_projection = c.view_projection;
+        shader.normals = c.normals;
+        shader.mirror = glm::determinant(mat3(c.model)) < 0 ? -1.0f : 1.0f;
+        shader.lights = &c.lights;
+        shader.material = c.material;
+        shader.eye = c.eye;
+        if (c.base_color) shader.base_color = *c.base_color;
+        if (c.normal_map) shader.normal_map = *c.normal_map;
+        shader.convention = o.object->material.normal_map_convention;
+        detail::draw_done(job, draw(*job.target, c.mesh, shader, detail::object_draw_options(job, i)));
+      });
+    }
+  }
+}
+
+void draw_debug_view(detail::RenderJob& job, View view) {
+  RenderTarget& target = *job.target;
+  std::vector<std::uint32_t> overdraw;
+  if (view == View::overdraw) overdraw.assign(std::size_t(target.width()) * std::size_t(target.height()), 0);
+  std::uint32_t id_base = 0;
+  for (std::size_t i = 0; i < job.objects.size(); ++i) {
+    const detail::PreparedObject& o = job.objects[i];
+    job.variants.push_back(std::string("debug:") + view_name(view));
+    for (std::size_t m = 0; m < o.meshes.size(); ++m) {
+      const ObjectContext c = detail::object_context(job, i, m);
+      DebugViewShader shader;
+      shader.view = view;
+      shader.model = c.model;
+      shader.view_projection = c.view_projection;
+      shader.normals = c.normals;
+      shader.mirror = glm::determinant(mat3(c.model)) < 0 ? -1.0f : 1.0f;
+      shader.id_base = id_base;
+      shader.lod_texture = c.base_color ? c.base_color : c.normal_map;
+      if (o.object->material.shading == ShadingModel::normal_mapped) shader.normal_map = c.normal_map;
+      shader.convention = o.object->material.normal_map_convention;
+      shader.overdraw = &overdraw;
+      shader.overdraw_width = target.width();
+      DrawOptions d = detail::object_draw_options(job, i);
+      if (view == View::overdraw) d.depth_test = false;  // every fragment counts, hidden or not
+      if (view == View::wireframe) {  // over the colour pass: the same depths, so less_equal passes
+        d.depth_compare = CompareOp::less_equal;
+        d.depth_write = false;
+      }
+      detail::draw_done(job, draw(target, c.mesh, shader, d));
+      id_base += std::uint32_t(c.mesh.indices.size() / 3);
+    }
+  }
+  // Post-processing: ramps over what the pass wrote.
+  if (view == View::overdraw) {
+    std::uint32_t most = 1;
+    for (std::uint32_t n : overdraw) most = std::max(most, n);
+    for (int y = 0; y < target.height(); ++y)
+      for (int x = 0; x < target.width(); ++x) {
+        const std::uint32_t n = overdraw[std::size_t(y) * std::size_t(target.width()) + std::size_t(x)];
+        target.color(x, y) = n == 0 ? vec4(0, 0, 0, 1) : vec4(heat_ramp(float(n - 1) / float(std::max(most - 1, 1u))), 1);
+      }
+  }
+  if (view == View::depth) {  // near white to far black over the depths present
+    float lo = 1, hi = 0;
+    for (int y = 0; y < target.height(); ++y)
+      for (int x = 0; x < target.width(); ++x)
+        if (target.color(x, y).a > 0) lo = std::min(lo, target.color(x, y).r), hi = std::max(hi, target.color(x, y).r);
+    const float range = hi > lo ? hi - lo : 1.0f;
+    for (int y = 0; y < target.height(); ++y)
+      for (int x = 0; x < target.width(); ++x) {
+        vec4& c = target.color(x, y);
+        const float g = c.a > 0 ? 1.0f - (c.r - lo) / range : 0.0f;
+        c = vec4(g, g, g, 1);
+      }
+  }
+  if (view != View::wireframe && view != View::depth && view != View::overdraw)
+    for (int y = 0; y < target.height(); ++y)
+      for (int x = 0; x < target.width(); ++x) target.color(x, y).a = 1;  // the background black, opaque
+}
+
+}  // namespace
+
+RenderResult render(const Scene& scene, const RenderOptions& options) {
+  const std::unique_ptr<detail::RenderJob> job = detail::begin_render(scene, options);
+  if (options.view == View::color || options.view == View::wireframe) {
+    if (options.view == View::wireframe) job->draws_total *= 2;
+    draw_scene_materials(*job);
+  }
+  if (options.view == View::wireframe) {
+    // The overlay is not the scene's shading: the trace keeps the colour pass only.
+    std::optional<PixelTrace> trace = std::move(job->trace);
+    job->trace.reset();
+    draw_debug_view(*job, options.view);
+    job->trace = std::move(trace);
+  } else if (options.view != View::color) {
+    draw_debug_view(*job, options.view);  // traced too: what the debug shader saw at the pixel
+  }
+  return detail::finish_render(*job);
+}
+
+RenderResult render_outputs(const Scene& scene, const RenderOptions& options) {
+  std::optional<RenderResult> first;
+  for (const SceneOutput& out : scene.outputs) {
+    RenderOptions o = options;
+    o.view = out.view;
+    RenderResult r = render(scene, o);
+    save_image(out.path, r.image);
+    if (!first || (out.view == View::color && first->variants.size() && first->variants[0].rfind("debug:", 0) == 0))
+      first = std::move(r);
+  }
+  if (!first) throw Error((scene.source_name.empty() ? std::string("scene") : scene.source_name) + ": no outputs to render");
+  return std::move(*first);
+}
 
 }  // namespace glass

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -26,13 +27,13 @@
 namespace glass {
 
 struct RenderOptions {
-  std::optional<int> width, height;  // override the scene's settings
-  std::optional<int> samples;
-  std::optional<int> threads;
+  std::optional<int> width{}, height{};  // override the scene's settings
+  std::optional<int> samples{};
+  std::optional<int> threads{};
   View view = View::color;
-  std::optional<ivec2> trace_pixel;  // record that pixel's history (result.trace); in output pixels
+  std::optional<ivec2> trace_pixel{};  // record that pixel's history (result.trace); in output pixels
   // Called with the fraction done (0 to 1) between draws; the command line's progress bar.
-  std::function<void(double)> progress;
+  std::function<void(double)> progress{};
 };
 
 // What render() needs to know about one object to draw it: everything a shader's uniforms
@@ -45,23 +46,77 @@ struct ObjectContext {
   mat3 normals{1};  // normal_matrix(model)
   vec3 eye{0, 0, 0};
   const Lights& lights;
-  Material material;
-  std::optional<Sampler2D> base_color, normal_map;  // bound when the material has them
+  Material material{};
+  std::optional<Sampler2D> base_color{}, normal_map{};  // bound when the material has them
 };
 
 struct RenderResult {
-  Image image;                    // linear RGBA, width x height of the output
-  DrawStats stats;                // all draws together (at the supersampled resolution)
-  SimulationCounters counters;    // what was simulated, across the whole render (loading included)
-  std::optional<PixelTrace> trace;
-  std::vector<std::string> variants;  // the shader variant each object used, e.g. "phong+texture+point"
+  Image image{};                    // linear RGBA, width x height of the output
+  DrawStats stats{};                // all draws together (at the supersampled resolution)
+  SimulationCounters counters{};    // what was simulated, across the whole render (loading included)
+  std::optional<PixelTrace> trace{};
+  std::vector<std::string> variants{};  // the shader variant each object used, e.g. "phong+texture+point"
   double seconds = 0;             // wall time of the render, loading included
 };
 
 RenderResult render(const Scene& scene, const RenderOptions& options = {});
 
+template <class MakeShader>
+RenderResult render_with(const Scene& scene, const RenderOptions& options, MakeShader&& make_shader);
+
 // Renders every output the scene lists (scene.outputs), each in its view. Returns the
 // colour render's result (or the first output's).
 RenderResult render_outputs(const Scene& scene, const RenderOptions& options = {});
+
+// The pieces render() and render_with() share: options checked, assets loaded, the target
+// made; then one draw per object mesh; then the resolve and the statistics.
+namespace detail {
+
+struct PreparedObject {
+  const SceneObject* object = nullptr;
+  std::vector<std::shared_ptr<const Mesh>> meshes{};  // a file may hold several
+  std::optional<Sampler2D> base_color{}, normal_map{};
+};
+
+struct RenderJob {
+  const Scene* scene = nullptr;
+  RenderOptions options{};
+  int width = 0, height = 0;  // of the output
+  int samples = 1, factor = 1;  // samples per pixel = factor²
+  std::unique_ptr<RenderTarget> target{};
+  std::vector<PreparedObject> objects{};
+  std::vector<std::shared_ptr<const Texture>> textures{};  // loaded for this render; the samplers point into them
+  mat4 view{1}, projection{1};
+  std::optional<PixelTrace> trace{};
+  DrawStats stats{};
+  std::vector<std::string> variants{};
+  SimulationCounters counters_at_start{};
+  double start_seconds = 0;
+  std::size_t draws_done = 0, draws_total = 0;
+};
+
+// Checks the options against the scene (sizes, samples, the traced pixel), loads every mesh
+// and texture (tangents only for materials that need them), and makes the target.
+std::unique_ptr<RenderJob> begin_render(const Scene& scene, const RenderOptions& options);
+ObjectContext object_context(const RenderJob& job, std::size_t object, std::size_t mesh);
+DrawOptions object_draw_options(RenderJob& job, std::size_t object);
+void draw_done(RenderJob& job, const DrawStats& stats);
+// Resolves the samples (box filter), adds up the statistics, and hands back the image.
+RenderResult finish_render(RenderJob& job);
+
+}  // namespace detail
+
+template <class MakeShader>
+RenderResult render_with(const Scene& scene, const RenderOptions& options, MakeShader&& make_shader) {
+  if (options.view != View::color) throw Error("render_with draws your shader: the view must be color");
+  const std::unique_ptr<detail::RenderJob> job = detail::begin_render(scene, options);
+  for (std::size_t i = 0; i < job->objects.size(); ++i) {
+    for (std::size_t m = 0; m < job->objects[i].meshes.size(); ++m) {
+      const auto shader = make_shader(detail::object_context(*job, i, m));
+      detail::draw_done(*job, draw(*job->target, *job->objects[i].meshes[m], shader, detail::object_draw_options(*job, i)));
+    }
+  }
+  return detail::finish_render(*job);
+}
 
 }  // namespace glass

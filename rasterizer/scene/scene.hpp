@@ -35,7 +35,7 @@ struct ShapeSphere { int segments = 32, rings = 16; float radius = 1.0f; };
 struct ShapePlane { int nx = 1, nz = 1; float half_extent = 1.0f; };
 struct ShapeTorus { float major = 1.0f, minor = 0.35f; int segments = 48, sides = 24; };
 // A mesh file: .obj (load_obj) or .gltf/.glb (load_gltf); every mesh in it, with the object's material.
-struct MeshFile { std::filesystem::path path; };
+struct MeshFile { std::filesystem::path path{}; };
 
 using MeshSource =
     std::variant<ShapeCube, ShapeQuad, ShapeSphere, ShapePlane, ShapeTorus, MeshFile, std::shared_ptr<const Mesh>>;
@@ -51,18 +51,18 @@ enum class ShadingModel {
 
 // A texture a material uses: a file (loaded sRGB for colour, linear for data), or one in memory.
 struct TextureSlot {
-  std::filesystem::path path;
-  std::shared_ptr<const Texture> texture;  // used instead of `path` when set
-  SamplerState sampler;
+  std::filesystem::path path{};
+  std::shared_ptr<const Texture> texture{};  // used instead of `path` when set
+  SamplerState sampler{};
 };
 
 struct MaterialDesc {
   ShadingModel shading = ShadingModel::phong;
-  Material material;                      // diffuse, specular, shininess; specular_model none: no specular
-  std::optional<TextureSlot> base_color;  // multiplies the diffuse colour
-  std::optional<TextureSlot> normal_map;  // tangent-space normals (requires shading normal_mapped)
+  Material material{};                      // diffuse, specular, shininess; specular_model none: no specular
+  std::optional<TextureSlot> base_color{};  // multiplies the diffuse colour
+  std::optional<TextureSlot> normal_map{};  // tangent-space normals (requires shading normal_mapped)
   NormalMapConvention normal_map_convention = NormalMapConvention::opengl;
-  std::optional<TextureSlot> height_map;  // bump map: converted once to a normal map (height_to_normal_map)
+  std::optional<TextureSlot> height_map{};  // bump map: converted once to a normal map (height_to_normal_map)
   float height_strength = 1.0f;           // height_to_normal_map's strength
   TangentMethod tangents = TangentMethod::lecture;  // when the mesh has none and the material needs them
   Cull cull = Cull::none;
@@ -74,7 +74,7 @@ struct Transform {
   vec3 translate{0, 0, 0};
   vec3 rotate_degrees{0, 0, 0};
   vec3 scale{1, 1, 1};
-  std::optional<mat4> matrix;
+  std::optional<mat4> matrix{};
   mat4 to_matrix() const {
     if (matrix) return *matrix;
     mat4 m = glm::translate(mat4(1), translate);
@@ -86,10 +86,10 @@ struct Transform {
 };
 
 struct SceneObject {
-  std::string name;
+  std::string name{};
   MeshSource mesh = ShapeCube{};
-  Transform transform;
-  MaterialDesc material;
+  Transform transform{};
+  MaterialDesc material{};
 };
 
 // What an image shows: the shaded colour, or one of the debug views.
@@ -116,18 +116,18 @@ struct RenderSettings {
 };
 
 struct SceneOutput {
-  std::filesystem::path path;  // .png, .exr, ...: relative to the working directory
+  std::filesystem::path path{};  // .png, .exr, ...: relative to the working directory
   View view = View::color;
 };
 
 struct Scene {
-  Camera camera;
-  Lights lights;
-  std::vector<SceneObject> objects;
-  RenderSettings settings;
-  std::vector<SceneOutput> outputs;
-  std::filesystem::path base_dir;  // relative asset paths start here (a scene file's folder)
-  std::string source_name;         // where the scene came from, for messages ("scene.json")
+  Camera camera{};
+  Lights lights{};
+  std::vector<SceneObject> objects{};
+  RenderSettings settings{};
+  std::vector<SceneOutput> outputs{};
+  std::filesystem::path base_dir{};  // relative asset paths start here (a scene file's folder)
+  std::string source_name{};         // where the scene came from, for messages ("scene.json")
 };
 
 // The name of a view as scene files and the command line spell it ("triangle_ids"), and back.

@@ -15,8 +15,8 @@
 #include <cctype>
 #include <cfloat>
 #include <cmath>
-#include <cstdlib>
 #include <cstddef>
+#include <cstdlib>
 #include <fstream>
 #include <initializer_list>
 #include <iterator>
@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "../error.hpp"
+#include "../pipeline/setup.hpp"
 
 namespace glass {
 
@@ -42,8 +43,8 @@ constexpr std::uintmax_t kMaxSceneBytes = 64u << 20;
 // The schema nests six levels deep; the scanner recurses, so it stops well before the stack would.
 constexpr int kMaxDepth = 64;
 
-// Limits, as RenderTarget (kMaxViewportSize, setup.hpp), the sampler and the shapes check them.
-constexpr int kMaxImageSide = 16384;
+// Limits, as RenderTarget (kMaxViewportSize), the sampler and the shapes check them.
+constexpr int kMaxImageSide = kMaxViewportSize;
 constexpr int kMaxThreads = 256;
 constexpr int kMaxShapeDivisions = 65536;
 constexpr int kMaxAnisotropy = 16;
@@ -65,8 +66,8 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
     row[0] = i;
     for (std::size_t j = 1; j <= b.size(); ++j) {
       const std::size_t up = row[j];
-      const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
-                        std::tolower(static_cast<unsigned char>(b[j - 1]));
+      const bool same =
+          std::tolower(static_cast<unsigned char>(a[i - 1])) == std::tolower(static_cast<unsigned char>(b[j - 1]));
       row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (same ? 0 : 1)});
       diagonal = up;
     }
@@ -125,9 +126,6 @@ class Parser {
   }
 
   Scene parse(const std::filesystem::path& base_dir) {
-    if (text_.size() > kMaxSceneBytes)
-      throw Error(name_ + ": the scene file is " + std::to_string(text_.size()) + " bytes; at most " +
-                  std::to_string(kMaxSceneBytes) + " (64 MiB) are read");
     json root;
     try {
       root = json::parse(text_);
@@ -342,10 +340,9 @@ class Parser {
   int read_int(const json& j, const std::string& path, long long lo, long long hi) const {
     if (!j.is_number_integer()) fail(path, std::string("expected an integer, got ") + describe(j));
     // nlohmann stores a non-negative integer as unsigned, a negative one as signed.
-    const bool in_range = j.is_number_unsigned()
-                              ? j.get<unsigned long long>() <= static_cast<unsigned long long>(hi) &&
-                                    static_cast<long long>(j.get<unsigned long long>()) >= lo
-                              : (j.get<long long>() >= lo && j.get<long long>() <= hi);
+    const bool in_range = j.is_number_unsigned() ? j.get<unsigned long long>() <= static_cast<unsigned long long>(hi) &&
+                                                       static_cast<long long>(j.get<unsigned long long>()) >= lo
+                                                 : (j.get<long long>() >= lo && j.get<long long>() <= hi);
     if (!in_range) fail(path, "must be " + std::to_string(lo) + " to " + std::to_string(hi) + ", got " + j.dump());
     return int(j.get<long long>());
   }
@@ -441,7 +438,8 @@ class Parser {
     if (j.contains("target")) c.target = read_vec3(j["target"], path_member(path, "target"));
     if (j.contains("up")) c.up = read_vec3(j["up"], path_member(path, "up"));
     if (j.contains("fov_y")) {
-      if (c.orthographic) fail_key(path, "fov_y", "'fov_y' is for perspective cameras; an orthographic one has 'height'");
+      if (c.orthographic)
+        fail_key(path, "fov_y", "'fov_y' is for perspective cameras; an orthographic one has 'height'");
       c.fov_y_degrees = read_float(j["fov_y"], path_member(path, "fov_y"));
       if (!(c.fov_y_degrees > 0 && c.fov_y_degrees < 180))
         fail(path_member(path, "fov_y"), "must be between 0 and 180 degrees (exclusive), got " + j["fov_y"].dump());
@@ -489,7 +487,8 @@ class Parser {
           const std::vector<float> a =
               read_numbers(l["attenuation"], ap, 3, "an array of 3 numbers [constant, linear, quadratic]");
           for (std::size_t k = 0; k < 3; ++k)
-            if (a[k] < 0) fail(path_index(ap, k), "attenuation coefficients are never negative, got " + l["attenuation"][k].dump());
+            if (a[k] < 0)
+              fail(path_index(ap, k), "attenuation coefficients are never negative, got " + l["attenuation"][k].dump());
           if (!(a[0] + a[1] + a[2] > 0)) fail(ap, "at least one coefficient must be greater than 0");
           light.constant = a[0], light.linear = a[1], light.quadratic = a[2];
         }
@@ -538,7 +537,8 @@ class Parser {
       if (s == "torus") return ShapeTorus{};
       fail(path, "unknown shape " + detail::in_quotes(s) + " (" + kShapes + "; a mesh file is {\"file\": \"...\"})");
     }
-    if (!j.is_object()) fail(path, "expected a shape name or an object {\"shape\": ...} or {\"file\": ...}, got " + describe(j));
+    if (!j.is_object())
+      fail(path, "expected a shape name or an object {\"shape\": ...} or {\"file\": ...}, got " + describe(j));
     if (j.contains("file")) {
       if (j.contains("shape")) fail_key(path, "shape", "give 'shape' or 'file', not both");
       require_object(j, path, {"file"});
@@ -569,17 +569,20 @@ class Parser {
     }
     if (shape == "sphere") {
       require_object(j, path, {"shape", "segments", "rings", "radius"});
-      return ShapeSphere{.segments = divisions("segments", 3, 32), .rings = divisions("rings", 2, 16),
-                         .radius = size("radius", 1.0f)};
+      return ShapeSphere{
+          .segments = divisions("segments", 3, 32), .rings = divisions("rings", 2, 16), .radius = size("radius", 1.0f)};
     }
     if (shape == "plane") {
       require_object(j, path, {"shape", "nx", "nz", "half_extent"});
-      return ShapePlane{.nx = divisions("nx", 1, 1), .nz = divisions("nz", 1, 1), .half_extent = size("half_extent", 1.0f)};
+      return ShapePlane{
+          .nx = divisions("nx", 1, 1), .nz = divisions("nz", 1, 1), .half_extent = size("half_extent", 1.0f)};
     }
     if (shape == "torus") {
       require_object(j, path, {"shape", "major", "minor", "segments", "sides"});
-      return ShapeTorus{.major = size("major", 1.0f), .minor = size("minor", 0.35f),
-                        .segments = divisions("segments", 3, 48), .sides = divisions("sides", 3, 24)};
+      return ShapeTorus{.major = size("major", 1.0f),
+                        .minor = size("minor", 0.35f),
+                        .segments = divisions("segments", 3, 48),
+                        .sides = divisions("sides", 3, 24)};
     }
     fail(sp, "unknown shape " + detail::in_quotes(shape) + " (" + kShapes + ")");
   }
@@ -589,8 +592,7 @@ class Parser {
     Transform t;
     if (j.contains("matrix")) {
       for (const char* other : {"translate", "rotate", "scale"})
-        if (j.contains(other))
-          fail_key(path, other, "give either 'matrix' or translate/rotate/scale, not both");
+        if (j.contains(other)) fail_key(path, other, "give either 'matrix' or translate/rotate/scale, not both");
       const std::string p = path_member(path, "matrix");
       const std::vector<float> m = read_numbers(j["matrix"], p, 16, "16 numbers (a 4x4 matrix, column by column)");
       mat4 matrix;
@@ -633,19 +635,27 @@ class Parser {
       {"opengl", NormalMapConvention::opengl}, {"directx", NormalMapConvention::directx}};
   static constexpr std::pair<const char*, TangentMethod> kTangentMethods[] = {
       {"lecture", TangentMethod::lecture}, {"mikktspace", TangentMethod::mikktspace}};
-  static constexpr std::pair<const char*, Cull> kCulls[] = {{"none", Cull::none}, {"back", Cull::back}, {"front", Cull::front}};
-  static constexpr std::pair<const char*, Filter> kFilters[] = {{"nearest", Filter::nearest}, {"linear", Filter::linear}};
+  static constexpr std::pair<const char*, Cull> kCulls[] = {
+      {"none", Cull::none}, {"back", Cull::back}, {"front", Cull::front}};
+  static constexpr std::pair<const char*, Filter> kFilters[] = {{"nearest", Filter::nearest},
+                                                                {"linear", Filter::linear}};
   static constexpr std::pair<const char*, MipFilter> kMipFilters[] = {
       {"none", MipFilter::none}, {"nearest", MipFilter::nearest}, {"linear", MipFilter::linear}};
   static constexpr std::pair<const char*, Wrap> kWraps[] = {{"repeat", Wrap::repeat},
                                                             {"mirrored_repeat", Wrap::mirrored_repeat},
                                                             {"clamp_to_edge", Wrap::clamp_to_edge},
                                                             {"clamp_to_border", Wrap::clamp_to_border}};
-  static constexpr std::pair<const char*, View> kViews[] = {
-      {"color", View::color},         {"depth", View::depth},         {"normals", View::normals},
-      {"tangents", View::tangents},   {"bitangents", View::bitangents}, {"handedness", View::handedness},
-      {"uvs", View::uvs},             {"mip_level", View::mip_level}, {"overdraw", View::overdraw},
-      {"triangle_ids", View::triangle_ids}, {"wireframe", View::wireframe}};
+  static constexpr std::pair<const char*, View> kViews[] = {{"color", View::color},
+                                                            {"depth", View::depth},
+                                                            {"normals", View::normals},
+                                                            {"tangents", View::tangents},
+                                                            {"bitangents", View::bitangents},
+                                                            {"handedness", View::handedness},
+                                                            {"uvs", View::uvs},
+                                                            {"mip_level", View::mip_level},
+                                                            {"overdraw", View::overdraw},
+                                                            {"triangle_ids", View::triangle_ids},
+                                                            {"wireframe", View::wireframe}};
 
   MaterialDesc read_material(const json& j, const std::string& path) const {
     require_object(j, path,
@@ -656,7 +666,8 @@ class Parser {
     if (j.contains("shading")) m.shading = read_enum(j["shading"], member("shading"), kShadingModels);
     if (j.contains("diffuse")) m.material.diffuse = read_color(j["diffuse"], member("diffuse"));
     if (j.contains("specular")) m.material.specular = read_color(j["specular"], member("specular"));
-    if (j.contains("shininess")) m.material.shininess = read_float(j["shininess"], member("shininess"), 0, 1e6, "0 to 1e6");
+    if (j.contains("shininess"))
+      m.material.shininess = read_float(j["shininess"], member("shininess"), 0, 1e6, "0 to 1e6");
     if (j.contains("specular_model"))
       m.material.specular_model = read_enum(j["specular_model"], member("specular_model"), kSpeculars);
     if (j.contains("base_color")) m.base_color = read_texture(j["base_color"], member("base_color"));
@@ -673,12 +684,10 @@ class Parser {
     const std::string shading = std::string("shading is ") + detail::in_quotes(shading_model_name(m.shading));
     for (const char* key : {"normal_map", "height_map"})
       if (j.contains(key) && m.shading != ShadingModel::normal_mapped)
-        fail_key(path, key,
-                 detail::in_quotes(key) + " needs \"shading\": \"normal_mapped\" (" + shading + ")");
+        fail_key(path, key, detail::in_quotes(key) + " needs \"shading\": \"normal_mapped\" (" + shading + ")");
     if (m.shading == ShadingModel::normal_mapped && !m.normal_map && !m.height_map)
       fail(member("shading"), "'normal_mapped' needs a 'normal_map' or a 'height_map'");
-    if (m.normal_map && m.height_map)
-      fail_key(path, "height_map", "give a 'normal_map' or a 'height_map', not both");
+    if (m.normal_map && m.height_map) fail_key(path, "height_map", "give a 'normal_map' or a 'height_map', not both");
     if (j.contains("normal_map_convention") && !m.normal_map)
       fail_key(path, "normal_map_convention", "'normal_map_convention' applies to a 'normal_map', and there is none");
     if (j.contains("height_strength") && !m.height_map)
@@ -701,7 +710,8 @@ class Parser {
   }
 
   SamplerState read_sampler(const json& j, const std::string& path) const {
-    require_object(j, path, {"filter", "mag", "min", "mip", "wrap", "anisotropy", "lod_bias", "min_lod", "max_lod", "border"});
+    require_object(j, path,
+                   {"filter", "mag", "min", "mip", "wrap", "anisotropy", "lod_bias", "min_lod", "max_lod", "border"});
     SamplerState s;
     const auto member = [&](const char* key) { return path_member(path, key); };
     if (j.contains("filter")) {  // a preset, which mag, min and mip then refine
@@ -734,7 +744,8 @@ class Parser {
       }
     }
     if (j.contains("anisotropy")) s.max_anisotropy = read_int(j["anisotropy"], member("anisotropy"), 1, kMaxAnisotropy);
-    if (j.contains("lod_bias")) s.lod_bias = read_float(j["lod_bias"], member("lod_bias"), -1000, 1000, "-1000 to 1000");
+    if (j.contains("lod_bias"))
+      s.lod_bias = read_float(j["lod_bias"], member("lod_bias"), -1000, 1000, "-1000 to 1000");
     if (j.contains("min_lod")) s.min_lod = read_float(j["min_lod"], member("min_lod"), -1000, 1000, "-1000 to 1000");
     if (j.contains("max_lod")) s.max_lod = read_float(j["max_lod"], member("max_lod"), -1000, 1000, "-1000 to 1000");
     if (!(s.min_lod <= s.max_lod))
@@ -751,8 +762,7 @@ class Parser {
     if (j.contains("height")) s.height = read_int(j["height"], member("height"), 1, kMaxImageSide);
     if (j.contains("samples")) {
       const json& v = j["samples"];
-      const bool ok = v.is_number_integer() &&
-                      (v == 1 || v == 4 || v == 16 || v == 64);
+      const bool ok = v.is_number_integer() && (v == 1 || v == 4 || v == 16 || v == 64);
       if (!ok) fail(member("samples"), "must be 1, 4, 16 or 64 (samples per pixel), got " + describe(v));
       s.samples = v.get<int>();
     }
@@ -790,9 +800,15 @@ class Parser {
   Positions positions_;
 };
 
+[[noreturn]] void too_large(const std::string& name, std::uintmax_t size) {
+  throw Error(name + ": the scene file is " + std::to_string(size) + " bytes; at most " +
+              std::to_string(kMaxSceneBytes) + " (64 MiB) are read");
+}
+
 }  // namespace
 
 Scene parse_scene(const std::string& text, const std::string& name, const std::filesystem::path& base_dir) {
+  if (text.size() > kMaxSceneBytes) too_large(name, text.size());
   return Parser(text, name).parse(base_dir);
 }
 
@@ -802,9 +818,7 @@ Scene load_scene(const std::filesystem::path& path) {
   if (std::filesystem::is_directory(path, ec)) throw Error(name + ": is a folder, not a scene file");
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
   if (ec) throw Error(name + ": cannot read the scene file: " + ec.message());
-  if (size > kMaxSceneBytes)
-    throw Error(name + ": the scene file is " + std::to_string(size) + " bytes; at most " +
-                std::to_string(kMaxSceneBytes) + " (64 MiB) are read");
+  if (size > kMaxSceneBytes) too_large(name, size);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(name + ": cannot open the scene file");
   std::ostringstream text;

@@ -43,7 +43,8 @@ Image cube_face() {
     for (int x = 0; x < n; ++x) {
       const int cx = x / check, cy = y / check;
       const float hue = float(cx + 4 * cy) / 16.0f * 6.0f;  // 0..6 around the colour wheel
-      const vec3 rgb = glm::clamp(vec3(std::abs(hue - 3) - 1, 2 - std::abs(hue - 2), 2 - std::abs(hue - 4)), 0.0f, 1.0f);
+      const vec3 rgb =
+          glm::clamp(vec3(std::abs(hue - 3) - 1, 2 - std::abs(hue - 2), 2 - std::abs(hue - 4)), 0.0f, 1.0f);
       const vec3 pastel = (cx + cy) % 2 == 0 ? rgb * 0.85f + 0.1f : rgb * 0.35f + 0.05f;
       const bool border = x < 3 || y < 3 || x >= n - 3 || y >= n - 3;
       image.at(x, y) = border ? vec4(0.02f, 0.02f, 0.02f, 1) : vec4(pastel, 1);
@@ -105,8 +106,11 @@ Scene showcase_scene() {
   scene.camera = Camera{.eye = {0, 3.1f, 7.6f}, .target = {0, -0.25f, 0}, .up = {0, 1, 0}, .fov_y_degrees = 40};
   scene.lights.ambient = vec3(0.05f, 0.055f, 0.07f);
   // A gentle quadratic falloff darkens the back of the floor, so the row stands out from it.
-  scene.lights.points.push_back(
-      {.position = {-3.5f, 4.5f, 4.0f}, .color = vec3(1.5f, 1.4f, 1.23f), .constant = 1, .linear = 0, .quadratic = 0.012f});
+  scene.lights.points.push_back({.position = {-3.5f, 4.5f, 4.0f},
+                                 .color = vec3(1.5f, 1.4f, 1.23f),
+                                 .constant = 1,
+                                 .linear = 0,
+                                 .quadratic = 0.012f});
   scene.lights.directionals.push_back({.direction = {0.6f, -0.5f, -0.6f}, .color = vec3(0.22f, 0.27f, 0.38f)});
   scene.settings.width = 960;
   scene.settings.height = 540;

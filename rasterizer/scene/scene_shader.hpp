@@ -1,0 +1,258 @@
+// The shader render() draws a scene's materials with: one template, specialised at compile
+// time on the features a material uses. The lecture switches effects with uniforms
+// (uUseLighting, uUseTextures) tested for every fragment; here a feature a material does not
+// use is not in its variant at all: no varying for it, no texture read, no light loop.
+//
+//   Features             what is compiled in
+//   model                unlit, flat, gouraud, phong or normal_mapped (scene.hpp's ShadingModel)
+//   textured             the base-colour texture: uv varyings, one texture_grad per fragment
+//   specular             the specular lobe (a material with specular 0 or Specular::none has none)
+//   point_lights         the loop over point lights
+//   directional_lights   the loop over directional lights
+//
+// Each variant computes what the matching hand-written shader computes, operation for
+// operation, so their images are the same bit for bit (tests/render_test.cpp): flat and
+// Phong as PhongShader (flat with the provoking vertex's position and normal, as
+// Interpolation::flat gives it), Gouraud as GouraudShader, normal_mapped as
+// WorldSpaceNormalMapShader, each lit by shade()'s sum in shade()'s order.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "../geometry/mesh.hpp"
+#include "../geometry/tangents.hpp"
+#include "../pipeline/shader.hpp"
+#include "../pipeline/trace.hpp"
+#include "../shading/lights.hpp"
+#include "../shading/normal_map.hpp"
+#include "../shading/reflectance.hpp"
+#include "../texture/sampler.hpp"
+#include "scene.hpp"
+
+namespace glass {
+
+struct Features {
+  ShadingModel model = ShadingModel::phong;
+  bool textured = false;
+  bool specular = false;
+  bool point_lights = false;
+  bool directional_lights = false;
+  friend constexpr bool operator==(const Features&, const Features&) = default;
+};
+
+// "phong+texture+specular+point+directional": the variant's name, as render() reports it.
+std::string variant_name(const Features& f);
+
+// The varyings of each variant: only what its features need.
+namespace scene_varyings {
+struct None {};
+struct Uv {
+  vec2 uv;
+  static constexpr const char* names[] = {"uv"};
+};
+struct Color {
+  vec3 color;
+  static constexpr const char* names[] = {"color"};
+};
+struct Light {  // Gouraud with a texture: the light's two parts, the texture applied per fragment
+  vec3 diffuse_light;
+  vec3 specular_light;
+  vec2 uv;
+  static constexpr const char* names[] = {"diffuse_light", "specular_light", "uv"};
+};
+struct DiffuseLight {
+  vec3 diffuse_light;
+  vec2 uv;
+  static constexpr const char* names[] = {"diffuse_light", "uv"};
+};
+struct Surface {
+  vec3 world_position;
+  vec3 normal;
+  static constexpr const char* names[] = {"world_position", "normal"};
+};
+struct TexturedSurface {
+  vec3 world_position;
+  vec3 normal;
+  vec2 uv;
+  static constexpr const char* names[] = {"world_position", "normal", "uv"};
+};
+struct MappedSurface {  // as WorldSpaceNormalMapShader's
+  vec2 uv;
+  vec3 world_position;
+  vec3 normal;
+  vec4 tangent;
+  static constexpr const char* names[] = {"uv", "world_position", "normal", "tangent"};
+};
+
+template <Features F>
+constexpr auto pick() {
+  if constexpr (F.model == ShadingModel::unlit) {
+    if constexpr (F.textured) return Uv{};
+    else return None{};
+  } else if constexpr (F.model == ShadingModel::gouraud) {
+    if constexpr (!F.textured) return Color{};
+    else if constexpr (F.specular) return Light{};
+    else return DiffuseLight{};
+  } else if constexpr (F.model == ShadingModel::normal_mapped) {
+    return MappedSurface{};
+  } else {
+    if constexpr (F.textured) return TexturedSurface{};
+    else return Surface{};
+  }
+}
+}  // namespace scene_varyings
+
+template <Features F>
+struct SceneShader {
+  using Varyings = decltype(scene_varyings::pick<F>());
+  static constexpr bool lit = F.model != ShadingModel::unlit;
+
+  mat4 model{1}, view_projection{1};
+  mat3 normals{1};  // normal_matrix(model)
+  float mirror = 1;  // sign(det mat3(model)): B keeps pointing along +v under a mirroring model matrix
+  const Lights* lights = nullptr;
+  Material material;
+  vec3 eye{0, 0, 3};
+  Sampler2D base_color;  // used when F.textured
+  Sampler2D normal_map;  // used when F.model is normal_mapped
+  NormalMapConvention convention = NormalMapConvention::opengl;
+
+  // shade() (reflectance.hpp) with only this variant's terms: the same sum in the same order.
+  vec3 light(const Material& m, vec3 p, vec3 n) const {
+    const vec3 v = safe_normalize(eye - p, n);
+    vec3 c = lights->ambient * m.diffuse;
+    if constexpr (F.point_lights) {
+      for (const PointLight& l : lights->points) {
+        const vec3 to_light = l.position - p;
+        const float d = glm::length(to_light);
+        if (!(d > 0)) continue;
+        c += l.color * attenuation(l, d) * term(m, n, safe_normalize(to_light), v);
+      }
+    }
+    if constexpr (F.directional_lights) {
+      for (const DirectionalLight& l : lights->directionals) c += l.color * term(m, n, safe_normalize(-l.direction), v);
+    }
+    return c;
+  }
+
+  // reflected() (reflectance.hpp), with the specular lobe only in variants that have one.
+  static vec3 term(const Material& m, vec3 n, vec3 l, vec3 v) {
+    if constexpr (F.specular) {
+      return reflected(m, n, l, v);
+    } else {
+      ++counters().lighting_evaluations;
+      return m.diffuse * lambert(n, l);
+    }
+  }
+
+  VertexOut<Varyings> vertex(const MeshVertex& in) const {
+    const vec4 world = model * vec4(in.position, 1.0f);
+    const vec4 clip = view_projection * world;
+    if constexpr (F.model == ShadingModel::unlit) {
+      if constexpr (F.textured) return {clip, {in.uv}};
+      else return {clip, {}};
+    } else if constexpr (F.model == ShadingModel::gouraud) {
+      const vec3 n = safe_normalize(normals * in.normal);
+      if constexpr (!F.textured) {
+        return {clip, {light(material, vec3(world), n)}};
+      } else {
+        const SplitLight split = split_light(vec3(world), n);
+        if constexpr (F.specular) return {clip, {split.diffuse, split.specular, in.uv}};
+        else return {clip, {split.diffuse, in.uv}};
+      }
+    } else if constexpr (F.model == ShadingModel::normal_mapped) {
+      const vec3 t = safe_normalize(mat3(model) * vec3(in.tangent), vec3(0));
+      return {clip, {in.uv, vec3(world), normals * in.normal, vec4(t, in.tangent.w * mirror)}};
+    } else {
+      if constexpr (F.textured) return {clip, {vec3(world), normals * in.normal, in.uv}};
+      else return {clip, {vec3(world), normals * in.normal}};
+    }
+  }
+
+  // Gouraud with a texture: the light at a vertex in two parts, the diffuse weighting
+  // (ambient + Σ radiance·lambert, the lecture's vLightWeighting) that the fragment multiplies
+  // by diffuse × texel, and the specular light it adds.
+  struct SplitLight {
+    vec3 diffuse{0, 0, 0}, specular{0, 0, 0};
+  };
+  SplitLight split_light(vec3 p, vec3 n) const {
+    const vec3 v = safe_normalize(eye - p, n);
+    SplitLight s{lights->ambient, vec3(0)};
+    const auto add = [&](vec3 l, vec3 radiance) {
+      ++counters().lighting_evaluations;
+      s.diffuse += radiance * lambert(n, l);
+      if constexpr (F.specular) {
+        const float lobe = material.specular_model == Specular::phong ? phong_specular(n, l, v, material.shininess)
+                                                                      : blinn_phong_specular(n, l, v, material.shininess);
+        s.specular += radiance * material.specular * lobe;
+      }
+    };
+    if constexpr (F.point_lights) {
+      for (const PointLight& l : lights->points) {
+        const vec3 to_light = l.position - p;
+        const float d = glm::length(to_light);
+        if (d > 0) add(safe_normalize(to_light), l.color * attenuation(l, d));
+      }
+    }
+    if constexpr (F.directional_lights) {
+      for (const DirectionalLight& l : lights->directionals) add(safe_normalize(-l.direction), l.color);
+    }
+    return s;
+  }
+
+  std::optional<vec4> fragment(const Fragment<Varyings>& f) const {
+    const Varyings& in = f.varyings;
+    if constexpr (F.model == ShadingModel::unlit) {
+      if constexpr (F.textured) {
+        const vec4 texel = texture_grad(base_color, in.uv, f.dFdx().uv, f.dFdy().uv);
+        trace("base_color", texel);
+        return vec4(material.diffuse * vec3(texel), 1.0f);
+      } else {
+        return vec4(material.diffuse, 1.0f);
+      }
+    } else if constexpr (F.model == ShadingModel::gouraud) {
+      if constexpr (!F.textured) {
+        return vec4(in.color, 1.0f);
+      } else {
+        const vec4 texel = texture_grad(base_color, in.uv, f.dFdx().uv, f.dFdy().uv);
+        trace("base_color", texel);
+        vec3 c = material.diffuse * vec3(texel) * in.diffuse_light;
+        if constexpr (F.specular) c += in.specular_light;
+        return vec4(c, 1.0f);
+      }
+    } else if constexpr (F.model == ShadingModel::normal_mapped) {
+      const vec2 duv_dx = f.dFdx().uv, duv_dy = f.dFdy().uv;
+      const mat3 tbn = tangent_frame(in.normal, vec3(in.tangent), in.tangent.w);
+      const vec3 mapped = decode_normal(texture_grad(normal_map, in.uv, duv_dx, duv_dy), convention, vec3(0, 0, 1));
+      const vec3 n = tbn * mapped;
+      trace("T", tbn[0]), trace("B", tbn[1]), trace("N", tbn[2]);
+      trace("normal_map.normal", mapped);
+      trace("n", n);
+      Material m = material;
+      if constexpr (F.textured) {
+        const vec4 texel = texture_grad(base_color, in.uv, duv_dx, duv_dy);
+        trace("base_color", texel);
+        m.diffuse *= vec3(texel);
+      }
+      return vec4(light(m, in.world_position, n), 1.0f);
+    } else {
+      // Flat: the provoking vertex's position and normal (GLSL `flat`), the uv interpolated.
+      const Varyings at = [&] {
+        if constexpr (F.model == ShadingModel::flat) return f.flat();
+        else return in;
+      }();
+      const vec3 n = safe_normalize(at.normal);
+      trace("n", n);
+      Material m = material;
+      if constexpr (F.textured) {
+        const vec4 texel = texture_grad(base_color, in.uv, f.dFdx().uv, f.dFdy().uv);
+        trace("base_color", texel);
+        m.diffuse *= vec3(texel);
+      }
+      return vec4(light(m, at.world_position, n), 1.0f);
+    }
+  }
+};
+
+}  // namespace glass

@@ -1,0 +1,218 @@
+// glass::render(): each material's compile-time variant draws what the hand-written shader
+// draws, bit for bit; supersampling is a box filter over a finer render; render_with draws a
+// caller's shader on the same scene; bad options are errors naming the value.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <glass.hpp>
+#include <scene/render.hpp>
+#include <scene/scene_shader.hpp>
+
+#include "test_util.hpp"
+
+namespace glass {
+namespace {
+
+Scene sphere_scene(ShadingModel model, vec3 specular = vec3(0.5f), int points = 1, int directionals = 1) {
+  Scene scene;
+  scene.settings.width = 96, scene.settings.height = 72;
+  scene.camera.eye = {0.3f, 0.4f, 3.2f};
+  scene.lights.ambient = vec3(0.1f);
+  for (int i = 0; i < points; ++i)
+    scene.lights.points.push_back({.position = {2.0f - float(i), 2, 2}, .color = {0.8f, 0.7f, 0.6f}, .linear = 0.1f});
+  for (int i = 0; i < directionals; ++i)
+    scene.lights.directionals.push_back({.direction = {-0.3f, -1, -0.5f}, .color = {0.3f, 0.3f, 0.4f}});
+  SceneObject ball{.name = "ball", .mesh = ShapeSphere{.segments = 24, .rings = 12}};
+  ball.transform.rotate_degrees = {10, 20, 0};
+  ball.material.shading = model;
+  ball.material.material.diffuse = {0.7f, 0.5f, 0.3f};
+  ball.material.material.specular = specular;
+  ball.material.material.shininess = 24;
+  scene.objects.push_back(ball);
+  return scene;
+}
+
+// The same scene drawn by hand: the shader the lessons use, its uniforms from the scene.
+template <class Shader>
+Image draw_by_hand(const Scene& scene, Shader shader, Interpolation interpolation = Interpolation::perspective,
+                   std::optional<Mesh> mesh_override = std::nullopt) {
+  RenderTarget target(scene.settings.width, scene.settings.height);
+  target.clear(scene.settings.background);
+  const SceneObject& o = scene.objects[0];
+  const ShapeSphere s = std::get<ShapeSphere>(o.mesh);
+  const Mesh mesh = mesh_override ? *mesh_override : make_uv_sphere(s.segments, s.rings, s.radius);
+  shader.model = o.transform.to_matrix();
+  shader.view_projection =
+      scene.camera.view_projection(float(scene.settings.width) / float(scene.settings.height));
+  shader.normals = normal_matrix(shader.model);
+  shader.lights = &scene.lights;
+  shader.material = o.material.material;
+  shader.eye = scene.camera.eye;
+  draw(target, mesh, shader, DrawOptions{.interpolation = interpolation});
+  return target.image();
+}
+
+::testing::AssertionResult same_pixels(const Image& a, const Image& b) {
+  if (a.width != b.width || a.height != b.height) return ::testing::AssertionFailure() << "sizes differ";
+  std::size_t differ = 0, first = 0;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i)
+    if (a.pixels[i] != b.pixels[i] && differ++ == 0) first = i;
+  if (differ == 0) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << differ << " pixels differ, the first at (" << first % std::size_t(a.width)
+                                       << ", " << first / std::size_t(a.width) << ")";
+}
+
+bool any_lit_pixel(const Image& image) {
+  for (const vec4& p : image.pixels)
+    if (p.r > 0.2f) return true;
+  return false;
+}
+
+TEST(Render, PhongVariantEqualsPhongShaderBitForBit) {
+  const Scene scene = sphere_scene(ShadingModel::phong);
+  const RenderResult r = render(scene);
+  ASSERT_TRUE(any_lit_pixel(r.image));
+  EXPECT_EQ(r.variants, std::vector<std::string>{"phong+specular+point+directional"});
+  EXPECT_TRUE(same_pixels(r.image, draw_by_hand(scene, PhongShader{})));
+}
+
+TEST(Render, FlatVariantEqualsPhongShaderDrawnFlatBitForBit) {
+  const Scene scene = sphere_scene(ShadingModel::flat);
+  EXPECT_TRUE(same_pixels(render(scene).image, draw_by_hand(scene, FlatShader{}, Interpolation::flat)));
+}
+
+TEST(Render, GouraudVariantEqualsGouraudShaderBitForBit) {
+  const Scene scene = sphere_scene(ShadingModel::gouraud);
+  EXPECT_TRUE(same_pixels(render(scene).image, draw_by_hand(scene, GouraudShader{})));
+}
+
+TEST(Render, VariantsWithoutSpecularOrALightTypeEqualTheFullShader) {
+  // Leaving a term out at compile time must not change a bit of what remains.
+  for (const auto& [specular, points, directionals] :
+       std::vector<std::tuple<vec3, int, int>>{{vec3(0), 1, 1}, {vec3(0.5f), 0, 1}, {vec3(0.5f), 2, 0}, {vec3(0), 0, 0}}) {
+    for (ShadingModel model : {ShadingModel::phong, ShadingModel::gouraud}) {
+      const Scene scene = sphere_scene(model, specular, points, directionals);
+      const Image by_hand = model == ShadingModel::phong ? draw_by_hand(scene, PhongShader{})
+                                                         : draw_by_hand(scene, GouraudShader{});
+      const RenderResult r = render(scene);
+      EXPECT_TRUE(same_pixels(r.image, by_hand)) << r.variants[0];
+    }
+  }
+  EXPECT_EQ(render(sphere_scene(ShadingModel::phong, vec3(0), 0, 0)).variants, std::vector<std::string>{"phong"});
+  Scene none = sphere_scene(ShadingModel::phong);
+  none.objects[0].material.material.specular_model = Specular::none;
+  EXPECT_EQ(render(none).variants, std::vector<std::string>{"phong+point+directional"});
+}
+
+TEST(Render, NormalMappedVariantEqualsWorldSpaceNormalMapShaderBitForBit) {
+  Scene scene = sphere_scene(ShadingModel::normal_mapped);
+  Image heights(32, 32);
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 32; ++x) heights.at(x, y) = vec4(float((x * 7 + y * 3) % 11) / 11.0f);
+  const auto map = std::make_shared<const Texture>(height_to_normal_map(heights, 2.0f));
+  scene.objects[0].material.normal_map = TextureSlot{.texture = map, .sampler = {.mip_filter = MipFilter::linear}};
+  const RenderResult r = render(scene);
+  EXPECT_EQ(r.variants, std::vector<std::string>{"normal_mapped+specular+point+directional"});
+  Mesh mesh = make_uv_sphere(24, 12);
+  generate_tangents(mesh, TangentMethod::lecture);
+  WorldSpaceNormalMapShader shader;
+  shader.normal_map = Sampler2D{map.get(), scene.objects[0].material.normal_map->sampler};
+  EXPECT_TRUE(same_pixels(r.image, draw_by_hand(scene, shader, Interpolation::perspective, mesh)));
+}
+
+TEST(Render, AWhiteTextureChangesNoBitOfThePhongImage) {
+  // diffuse × 1 is diffuse: the textured variant computes exactly the untextured one's light.
+  const Scene plain = sphere_scene(ShadingModel::phong);
+  Scene textured = plain;
+  Image white(4, 4, vec4(1));
+  textured.objects[0].material.base_color = TextureSlot{.texture = std::make_shared<const Texture>(white)};
+  const RenderResult r = render(textured);
+  EXPECT_EQ(r.variants, std::vector<std::string>{"phong+texture+specular+point+directional"});
+  EXPECT_TRUE(same_pixels(r.image, render(plain).image));
+  EXPECT_GT(r.counters.texture_samples, 0u);
+}
+
+TEST(Render, UnlitDrawsTheDiffuseColourTimesTheTexture) {
+  Scene scene = sphere_scene(ShadingModel::unlit);
+  const RenderResult r = render(scene);
+  EXPECT_EQ(r.variants, std::vector<std::string>{"unlit"});
+  const vec4 centre = r.image.at(48, 36);
+  EXPECT_EQ(centre, vec4(0.7f, 0.5f, 0.3f, 1.0f));
+  Image half(2, 2, vec4(0.5f, 0.5f, 0.5f, 1));
+  scene.objects[0].material.base_color = TextureSlot{.texture = std::make_shared<const Texture>(half)};
+  EXPECT_EQ(render(scene).image.at(48, 36), vec4(0.35f, 0.25f, 0.15f, 1.0f));
+}
+
+TEST(Render, SupersamplingIsABoxFilterOverTheFinerRender) {
+  Scene scene = sphere_scene(ShadingModel::phong);
+  for (int samples : {4, 16}) {
+    const int f = samples == 4 ? 2 : 4;
+    const RenderResult coarse = render(scene, {.samples = samples});
+    const RenderResult fine = render(scene, {.width = 96 * f, .height = 72 * f});
+    ASSERT_EQ(coarse.image.width, 96);
+    for (int y = 0; y < 72; ++y)
+      for (int x = 0; x < 96; ++x) {
+        vec4 sum(0);
+        for (int j = 0; j < f; ++j)
+          for (int i = 0; i < f; ++i) sum += fine.image.at(x * f + i, y * f + j);
+        ASSERT_EQ(coarse.image.at(x, y), sum / float(f * f)) << "pixel " << x << ", " << y << ", samples " << samples;
+      }
+    EXPECT_EQ(coarse.stats.fragments_shaded, fine.stats.fragments_shaded);
+  }
+  // At the silhouette the samples are mixed: values strictly between background and surface.
+  const RenderResult aa = render(scene, {.samples = 16});
+  int partial = 0;
+  for (const vec4& p : aa.image.pixels) partial += p.r > 0.001f && p.r < 0.05f;
+  EXPECT_GT(partial, 10);
+}
+
+TEST(Render, RenderWithDrawsTheCallersShaderOnTheSameScene) {
+  const Scene scene = sphere_scene(ShadingModel::phong);
+  const RenderResult reference = render(scene);
+  int made = 0;
+  const RenderResult mine = render_with(scene, {}, [&](const ObjectContext& c) {
+    ++made;
+    PhongShader s;
+    s.model = c.model, s.view_projection = c.view_projection, s.normals = c.normals;
+    s.lights = &c.lights, s.material = c.material, s.eye = c.eye;
+    return s;
+  });
+  EXPECT_EQ(made, 1);
+  EXPECT_TRUE(same_pixels(mine.image, reference.image));
+  EXPECT_EQ(mine.stats, reference.stats);
+}
+
+TEST(Render, ObjectsDrawInOrderWithTheDepthTest) {
+  Scene scene = sphere_scene(ShadingModel::unlit);
+  SceneObject front{.name = "front", .mesh = ShapeCube{.half_extent = 0.3f}};
+  front.transform.translate = {0, 0, 1.2f};
+  front.material.shading = ShadingModel::unlit;
+  front.material.material.diffuse = {0, 1, 0};
+  scene.objects.insert(scene.objects.begin(), front);  // drawn first, nearer: stays in front
+  const RenderResult r = render(scene);
+  EXPECT_EQ(r.image.at(48, 36), vec4(0, 1, 0, 1));
+  scene.settings.depth_test = false;  // without it, the sphere drawn later covers the cube
+  EXPECT_EQ(render(scene).image.at(48, 36), vec4(0.7f, 0.5f, 0.3f, 1));
+}
+
+TEST(Render, BadOptionsAreErrorsNamingTheValue) {
+  Scene scene = sphere_scene(ShadingModel::phong);
+  scene.source_name = "ball.json";
+  EXPECT_THAT(testing::error_of([&] { render(scene, {.samples = 3}); }), ::testing::HasSubstr("samples must be 1, 4, 16 or 64"));
+  EXPECT_THAT(testing::error_of([&] { render(scene, {.width = 0}); }), ::testing::HasSubstr("ball.json: image size 0x72 is out of range"));
+  EXPECT_THAT(testing::error_of([&] { render(scene, {.width = 9000, .samples = 4}); }), ::testing::HasSubstr("needs a 18000x144 target"));
+  EXPECT_THAT(testing::error_of([&] { render(scene, {.threads = -1}); }), ::testing::HasSubstr("threads must be 0"));
+  EXPECT_THAT(testing::error_of([&] { render(scene, {.trace_pixel = ivec2(96, 0)}); }), ::testing::HasSubstr("traced pixel (96, 0) is outside the 96x72 image"));
+  EXPECT_THAT(testing::error_of([&] { render(scene, {.samples = 4, .trace_pixel = ivec2(1, 1)}); }), ::testing::HasSubstr("render it with samples 1"));
+  scene.objects[0].material.shading = ShadingModel::normal_mapped;
+  EXPECT_THAT(testing::error_of([&] { render(scene); }), ::testing::HasSubstr("ball.json: objects[0] ('ball'): shading normal_mapped needs a normal_map"));
+  scene.objects[0].material.shading = ShadingModel::phong;
+  scene.objects[0].material.base_color = TextureSlot{.path = "no/such/texture.png"};
+  EXPECT_THAT(testing::error_of([&] { render(scene); }), ::testing::HasSubstr("no/such/texture.png"));
+  scene.objects[0].material.base_color.reset();
+  scene.objects[0].mesh = MeshFile{"model.stl"};
+  EXPECT_THAT(testing::error_of([&] { render(scene); }), ::testing::HasSubstr("is neither .obj nor .gltf/.glb"));
+}
+
+}  // namespace
+}  // namespace glass
