@@ -1,5 +1,5 @@
 find_package(benchmark REQUIRED)
-add_executable(glass_benchmarks pipeline_benchmark.cpp tangents_benchmark.cpp)
+add_executable(glass_benchmarks pipeline_benchmark.cpp tangents_benchmark.cpp scene_benchmark.cpp)
 target_link_libraries(glass_benchmarks PRIVATE glass::glass glass_flags benchmark::benchmark)
 target_include_directories(glass_benchmarks PRIVATE ${PROJECT_SOURCE_DIR}/examples)
 target_compile_definitions(glass_benchmarks PRIVATE GLASS_IMAGES_DIR="${PROJECT_SOURCE_DIR}/images")

@@ -1,7 +1,7 @@
 // Scene files: JSON (nlohmann-json), documented in examples/scenes/README.md.
 //
 // Every error is a glass::Error naming the file, the line and column, and the key:
-//   scene.json:12:5: objects[0].material: unknown key "difuse" (did you mean "diffuse"?)
+//   scene.json:12:5: objects[0].material: unknown key 'difuse' (did you mean 'diffuse'?)
 // Unknown keys are errors, not ignored; so are wrong types, values out of range, missing
 // required keys, and a JSON syntax error.
 #pragma once

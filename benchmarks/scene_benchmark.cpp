@@ -1,0 +1,121 @@
+// "What a scene does not use costs nothing", timed. Three ways to draw the same lit,
+// untextured sphere (640x480, 64x32 segments, one point light, specular):
+//   SceneVariant   glass::render(): the material picks SceneShader<phong+specular+point>
+//   HandWritten    the same steps by hand with PhongShader, a shader that never had a texture
+//   RuntimeFlags   the lecture's way: one shader with uUseTextures/uUseLighting-style uniforms,
+//                  every feature compiled in and switched off by per-fragment branches
+// SceneVariant / HandWritten should be 1 within noise; RuntimeFlags shows what the branches
+// and the unused varyings would cost. Run side by side in one process:
+//   build/release/benchmarks/glass_benchmarks --benchmark_filter=ZeroCost
+// (scripts/zero_cost_benchmark.sh prints the ratios.)
+#include <benchmark/benchmark.h>
+
+#include <glass.hpp>
+#include <scene/render.hpp>
+
+namespace {
+
+using namespace glass;
+
+Scene sphere_scene(bool textured) {
+  Scene scene;
+  scene.settings.width = 640, scene.settings.height = 480;
+  scene.camera.eye = {0, 0, 2.6f};
+  scene.lights.ambient = vec3(0.1f);
+  scene.lights.points.push_back({.position = {2, 2, 2}});
+  SceneObject ball{.name = "ball", .mesh = ShapeSphere{.segments = 64, .rings = 32}, .transform = {}, .material = {}};
+  ball.material.material.specular = vec3(0.4f);
+  if (textured) {
+    Image img(256, 256);
+    for (int y = 0; y < 256; ++y)
+      for (int x = 0; x < 256; ++x) img.at(x, y) = ((x / 16 + y / 16) % 2) ? vec4(1) : vec4(0.3f, 0.3f, 0.3f, 1);
+    ball.material.base_color = TextureSlot{.path = {}, .texture = std::make_shared<const Texture>(img), .sampler = {}};
+  }
+  scene.objects.push_back(ball);
+  return scene;
+}
+
+// Every effect the lecture's uber-shader could have, each behind a uniform flag.
+struct RuntimeFlagsShader {
+  struct Varyings {
+    vec3 world_position;
+    vec3 normal;
+    vec2 uv;
+    vec4 tangent;
+  };
+  mat4 model{1}, view_projection{1};
+  mat3 normals{1};
+  const Lights* lights = nullptr;
+  Material material{};
+  vec3 eye{0, 0, 3};
+  bool use_texture = false, use_lighting = true, use_normal_map = false;
+  Sampler2D base_color{}, normal_map{};
+
+  VertexOut<Varyings> vertex(const MeshVertex& in) const {
+    const vec4 world = model * vec4(in.position, 1.0f);
+    return {view_projection * world, {vec3(world), normals * in.normal, in.uv, in.tangent}};
+  }
+  std::optional<vec4> fragment(const Fragment<Varyings>& f) const {
+    Material m = material;
+    vec3 n = safe_normalize(f.varyings.normal);
+    if (use_texture || use_normal_map) {
+      const vec2 dx = f.dFdx().uv, dy = f.dFdy().uv;
+      if (use_texture) m.diffuse *= vec3(texture_grad(base_color, f.varyings.uv, dx, dy));
+      if (use_normal_map)
+        n = tangent_frame(n, vec3(f.varyings.tangent), f.varyings.tangent.w) *
+            decode_normal(texture_grad(normal_map, f.varyings.uv, dx, dy));
+    }
+    if (!use_lighting) return vec4(m.diffuse, 1);
+    return vec4(shade(*lights, m, f.varyings.world_position, n, eye), 1.0f);
+  }
+};
+
+// render()'s steps by hand: the mesh made, a target made and cleared, one draw, the image copied.
+template <class Shader>
+Image by_hand(const Scene& scene, Shader shader) {
+  const Mesh mesh = make_uv_sphere(64, 32);
+  RenderTarget target(scene.settings.width, scene.settings.height);
+  target.clear(scene.settings.background);
+  shader.model = scene.objects[0].transform.to_matrix();
+  shader.view_projection = scene.camera.view_projection(float(scene.settings.width) / float(scene.settings.height));
+  shader.normals = normal_matrix(shader.model);
+  shader.lights = &scene.lights;
+  shader.material = scene.objects[0].material.material;
+  shader.eye = scene.camera.eye;
+  draw(target, mesh, shader);
+  return target.image();
+}
+
+void BM_ZeroCost_SceneVariant(benchmark::State& state) {
+  const Scene scene = sphere_scene(false);
+  for (auto _ : state) benchmark::DoNotOptimize(render(scene).image.pixels.data());
+}
+void BM_ZeroCost_HandWritten(benchmark::State& state) {
+  const Scene scene = sphere_scene(false);
+  for (auto _ : state) benchmark::DoNotOptimize(by_hand(scene, PhongShader{}).pixels.data());
+}
+void BM_ZeroCost_RuntimeFlags(benchmark::State& state) {
+  const Scene scene = sphere_scene(false);
+  for (auto _ : state) benchmark::DoNotOptimize(by_hand(scene, RuntimeFlagsShader{}).pixels.data());
+}
+// For scale: the same sphere with the texture it did not have.
+void BM_ZeroCost_SceneVariantTextured(benchmark::State& state) {
+  const Scene scene = sphere_scene(true);
+  for (auto _ : state) benchmark::DoNotOptimize(render(scene).image.pixels.data());
+}
+
+// A pixel trace on: one branch per fragment, and the traced pixel's records.
+void BM_ZeroCost_SceneVariantTraced(benchmark::State& state) {
+  const Scene scene = sphere_scene(false);
+  RenderOptions options;
+  options.trace_pixel = ivec2(320, 240);
+  for (auto _ : state) benchmark::DoNotOptimize(render(scene, options).image.pixels.data());
+}
+
+}  // namespace
+
+BENCHMARK(BM_ZeroCost_SceneVariant)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ZeroCost_HandWritten)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ZeroCost_RuntimeFlags)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ZeroCost_SceneVariantTextured)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ZeroCost_SceneVariantTraced)->Unit(benchmark::kMillisecond);
