@@ -44,6 +44,11 @@ add_library(glass
   rasterizer/pipeline/stats.cpp
   rasterizer/pipeline/trace.cpp
   rasterizer/scene/render.cpp
+  rasterizer/scene/render_variants_flat.cpp
+  rasterizer/scene/render_variants_gouraud.cpp
+  rasterizer/scene/render_variants_normal_mapped.cpp
+  rasterizer/scene/render_variants_phong.cpp
+  rasterizer/scene/render_variants_unlit.cpp
   rasterizer/scene/scene.cpp
   rasterizer/scene/scene_file.cpp
   rasterizer/scene/showcase.cpp
@@ -53,10 +58,11 @@ add_library(glass
   rasterizer/texture/texture.cpp
 )
 add_library(glass::glass ALIAS glass)
-target_include_directories(glass PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/rasterizer)
+target_include_directories(glass PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/rasterizer>
+                                         $<INSTALL_INTERFACE:include/glass>)
 # The depth convention, decided once for everything that links Glass (see math.hpp).
 target_compile_definitions(glass PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE)
-target_link_libraries(glass PUBLIC glm::glm PkgConfig::OpenImageIO PRIVATE glass_flags tinyobjloader::tinyobjloader
+target_link_libraries(glass PUBLIC glm::glm PkgConfig::OpenImageIO PRIVATE $<BUILD_INTERFACE:glass_flags> tinyobjloader::tinyobjloader
                       TinyGLTF::TinyGLTF meshoptimizer::meshoptimizer nlohmann_json::nlohmann_json)
 target_compile_options(glass INTERFACE -ffp-contract=off)
 

@@ -13,6 +13,7 @@
 #include "../geometry/shapes.hpp"
 #include "../shading/camera.hpp"
 #include "debug_views.hpp"
+#include "render_variants.hpp"
 #include "scene_shader.hpp"
 
 namespace glass {
@@ -282,39 +283,6 @@ RenderResult finish_render(RenderJob& job) {
 
 namespace {
 
-// Runtime features to a compile-time variant: fn(std::integral_constant<Features, F>) for the
-// one F equal to `f`. Unlit variants have no specular or lights, so those are not compiled.
-template <class Fn>
-void with_variant(const Features& f, Fn&& fn) {
-  const auto pick_bool = [](bool v, auto&& next) {
-    if (v) next(std::true_type{});
-    else next(std::false_type{});
-  };
-  const auto with_model = [&](auto&& next) {
-    switch (f.model) {
-      case ShadingModel::unlit: return next(std::integral_constant<ShadingModel, ShadingModel::unlit>{});
-      case ShadingModel::flat: return next(std::integral_constant<ShadingModel, ShadingModel::flat>{});
-      case ShadingModel::gouraud: return next(std::integral_constant<ShadingModel, ShadingModel::gouraud>{});
-      case ShadingModel::phong: return next(std::integral_constant<ShadingModel, ShadingModel::phong>{});
-      case ShadingModel::normal_mapped: return next(std::integral_constant<ShadingModel, ShadingModel::normal_mapped>{});
-    }
-  };
-  with_model([&](auto model) {
-    pick_bool(f.textured, [&](auto textured) {
-      pick_bool(f.specular, [&](auto specular) {
-        pick_bool(f.point_lights, [&](auto points) {
-          pick_bool(f.directional_lights, [&](auto directionals) {
-            constexpr Features F{decltype(model)::value, decltype(textured)::value, decltype(specular)::value,
-                                 decltype(points)::value, decltype(directionals)::value};
-            if constexpr (F.model != ShadingModel::unlit || (!F.specular && !F.point_lights && !F.directional_lights))
-              fn(std::integral_constant<Features, F>{});
-          });
-        });
-      });
-    });
-  });
-}
-
 Features features_of(const Scene& scene, const MaterialDesc& m) {
   Features f;
   f.model = m.shading;
@@ -333,22 +301,13 @@ void draw_scene_materials(detail::RenderJob& job) {
     const Features features = features_of(*job.scene, o.object->material);
     job.variants.push_back(variant_name(features));
     for (std::size_t m = 0; m < o.meshes.size(); ++m) {
-      const ObjectContext c = detail::object_context(job, i, m);
-      with_variant(features, [&](auto variant) {
-        constexpr Features F = decltype(variant)::value;
-        SceneShader<F> shader;
-        shader.model = c.model;
-        shader.view_projection = c.view_projection;
-        shader.normals = c.normals;
-        shader.mirror = glm::determinant(mat3(c.model)) < 0 ? -1.0f : 1.0f;
-        shader.lights = &c.lights;
-        shader.material = c.material;
-        shader.eye = c.eye;
-        if (c.base_color) shader.base_color = *c.base_color;
-        if (c.normal_map) shader.normal_map = *c.normal_map;
-        shader.convention = o.object->material.normal_map_convention;
-        detail::draw_done(job, draw(*job.target, c.mesh, shader, detail::object_draw_options(job, i)));
-      });
+      switch (features.model) {  // one translation unit per model (render_variants_*.cpp): they compile in parallel
+        case ShadingModel::unlit: detail::draw_variant<ShadingModel::unlit>(job, i, m, features); break;
+        case ShadingModel::flat: detail::draw_variant<ShadingModel::flat>(job, i, m, features); break;
+        case ShadingModel::gouraud: detail::draw_variant<ShadingModel::gouraud>(job, i, m, features); break;
+        case ShadingModel::phong: detail::draw_variant<ShadingModel::phong>(job, i, m, features); break;
+        case ShadingModel::normal_mapped: detail::draw_variant<ShadingModel::normal_mapped>(job, i, m, features); break;
+      }
     }
   }
 }
