@@ -1,0 +1,308 @@
+// The glass command (tools/glass), run as a subprocess: its options, its exit codes
+// (0 done, 1 scene or render error, 2 usage error), its messages naming the bad value, and
+// that it writes what it says (and nothing when it fails).
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <cctype>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <scene/scene.hpp>
+#include <texture/image.hpp>
+
+#include "test_util.hpp"
+
+extern char** environ;
+
+#ifndef GLASS_CLI
+TEST(GlassCli, NotBuilt) { GTEST_SKIP() << "the glass command is not built (GLASS_BUILD_TOOLS=OFF)"; }
+#else
+
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path out_dir() {
+  const fs::path dir = glass::testing::output_dir() / "glass_cli";
+  fs::create_directories(dir);
+  return dir;
+}
+
+// A path under the test output folder no other test uses, with no file left from a last run.
+fs::path fresh(const std::string& name) {
+  const fs::path p = out_dir() / name;
+  fs::remove_all(p);
+  return p;
+}
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct Outcome {
+  int code = -1;  // the exit status; 128 + the signal when killed by one
+  std::string out, err;
+};
+
+// Runs the glass command with `args`; `tag` names its captured stdout and stderr files.
+// stdout and stderr go to files (not pipes), so a long output cannot block the child.
+Outcome run_glass(const std::vector<std::string>& args, const std::string& tag, const fs::path& cwd = {}) {
+  const fs::path out = fresh(tag + ".stdout"), err = fresh(tag + ".stderr");
+  std::vector<std::string> argv_s{GLASS_CLI};
+  argv_s.insert(argv_s.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : argv_s) argv.push_back(a.data());
+  argv.push_back(nullptr);
+
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (!cwd.empty()) posix_spawn_file_actions_addchdir_np(&actions, cwd.c_str());
+  pid_t pid = 0;
+  const int spawned = posix_spawn(&pid, GLASS_CLI, &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  Outcome run;
+  if (spawned != 0) {
+    run.err = "posix_spawn failed: " + std::string(std::strerror(spawned));
+    return run;
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  run.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  run.out = read_text(out);
+  run.err = read_text(err);
+  return run;
+}
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+std::string minimal_scene() { return std::string(GLASS_SCENES_DIR) + "/minimal.json"; }
+
+// --- Usage: these need neither a scene file nor the renderer. --------------------------------
+
+TEST(GlassCli, HelpExitsZeroAndListsTheCommandsAndOptions) {
+  const Outcome top = run_glass({"--help"}, "help");
+  EXPECT_EQ(top.code, 0) << top.err;
+  for (const char* word : {"render", "views", "--version", "showcase"})
+    EXPECT_TRUE(contains(top.out, word)) << word << "\n" << top.out;
+
+  const Outcome render = run_glass({"render", "--help"}, "render_help");
+  EXPECT_EQ(render.code, 0) << render.err;
+  for (const char* option : {"--output", "--size", "--samples", "--threads", "--view", "--stats", "--trace-pixel",
+                             "--trace-json", "--quiet"})
+    EXPECT_TRUE(contains(render.out, option)) << option << "\n" << render.out;
+}
+
+TEST(GlassCli, VersionExitsZero) {
+  const Outcome r = run_glass({"--version"}, "version");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "glass ")) << r.out;
+}
+
+struct BadUsage {
+  std::vector<std::string> args;
+  std::string named;  // what the message must name
+};
+
+class GlassCliBadUsage : public ::testing::TestWithParam<BadUsage> {};
+
+// A usage error exits 2, names the offending value, and writes no image.
+TEST_P(GlassCliBadUsage, ExitsTwoNamingTheValue) {
+  std::string tag = "bad_usage_";
+  for (char c : std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()))
+    tag += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  const fs::path image = fresh(tag + ".png");
+  std::vector<std::string> args{"render", "-o", image.string()};
+  args.insert(args.end(), GetParam().args.begin(), GetParam().args.end());
+  const Outcome r = run_glass(args, tag);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_TRUE(contains(r.err, GetParam().named)) << "stderr does not name " << GetParam().named << ":\n" << r.err;
+  EXPECT_TRUE(contains(r.err, "glass: ")) << r.err;
+  EXPECT_FALSE(fs::exists(image));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Values, GlassCliBadUsage,
+    ::testing::Values(BadUsage{{"--size", "0x10"}, "0x10"}, BadUsage{{"--size", "abc"}, "abc"},
+                      BadUsage{{"--size", "640x"}, "640x"}, BadUsage{{"--trace-pixel", "1"}, "'1'"},
+                      BadUsage{{"--view", "nonsense"}, "nonsense"}, BadUsage{{"--samples", "3"}, "'3'"},
+                      BadUsage{{"--no-such-option"}, "--no-such-option"},
+                      BadUsage{{"--trace-json", "t.json"}, "--trace-pixel"},  // needs a pixel to trace
+                      // Outside the image (64x48, pixels 0..63 x 0..47): checked once the size is known.
+                      BadUsage{{"--size", "64x48", "--trace-pixel", "64,10"}, "64,10"}));
+
+TEST(GlassCli, AnUnknownImageExtensionIsAUsageError) {
+  const fs::path image = fresh("unknown_extension.xyz");
+  const Outcome r = run_glass({"render", "-o", image.string()}, "unknown_extension");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_TRUE(contains(r.err, "unknown_extension.xyz")) << r.err;
+  EXPECT_FALSE(fs::exists(image));
+}
+
+TEST(GlassCli, AnUnknownCommandIsAUsageError) {
+  const Outcome r = run_glass({"paint"}, "unknown_command");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_TRUE(contains(r.err, "paint")) << r.err;
+}
+
+TEST(GlassCli, AMissingSceneFileExitsOneNamingItAndWritesNothing) {
+  const fs::path image = fresh("missing_scene.png");
+  const std::string scene = (out_dir() / "no_such_folder" / "missing_scene.json").string();
+  const Outcome r = run_glass({"render", scene, "-o", image.string()}, "missing_scene");
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_TRUE(contains(r.err, "glass: ")) << r.err;
+  EXPECT_TRUE(contains(r.err, "missing_scene.json")) << r.err;
+  EXPECT_FALSE(fs::exists(image));
+}
+
+TEST(GlassCli, ASceneFileErrorExitsOneWithTheParsersMessage) {
+  const fs::path image = fresh("syntax_error.png");
+  const std::string scene = std::string(GLASS_SCENES_DIR) + "/bad/syntax_error.json";
+  const Outcome r = run_glass({"render", scene, "-o", image.string()}, "syntax_error");
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_EQ(r.err.rfind("glass: ", 0), 0u) << r.err;
+  EXPECT_TRUE(contains(r.err, "syntax_error.json:")) << r.err;  // file:line:column
+  EXPECT_FALSE(fs::exists(image));
+}
+
+TEST(GlassCli, ViewsListsEveryViewOneALine) {
+  const Outcome r = run_glass({"views"}, "views");
+  EXPECT_EQ(r.code, 0) << r.err;
+  std::vector<std::string> first_words;
+  std::istringstream lines(r.out);
+  for (std::string line; std::getline(lines, line);) {
+    std::istringstream words(line);
+    std::string word;
+    words >> word;
+    first_words.push_back(word);
+  }
+  ASSERT_EQ(first_words.size(), 11u) << r.out;
+  for (int v = 0; v < 11; ++v) EXPECT_EQ(first_words[std::size_t(v)], glass::view_name(glass::View(v))) << r.out;
+  // Every name it lists is one --view accepts.
+  for (const std::string& name : first_words) EXPECT_NO_THROW(glass::parse_view(name)) << name;
+}
+
+// --- Rendering: these need the scene file parser and render(); they fail while either is missing.
+
+// Loads a PNG the command wrote, failing the test (not throwing) when it cannot.
+::testing::AssertionResult png_of_size(const fs::path& p, int width, int height, glass::Image* out = nullptr) {
+  if (!fs::exists(p)) return ::testing::AssertionFailure() << p << " was not written";
+  try {
+    glass::Image image = glass::load_image(p);
+    if (image.width != width || image.height != height)
+      return ::testing::AssertionFailure() << p << " is " << image.width << "x" << image.height << ", not " << width
+                                           << "x" << height;
+    if (out) *out = std::move(image);
+  } catch (const std::exception& e) {
+    return ::testing::AssertionFailure() << e.what();
+  }
+  return ::testing::AssertionSuccess();
+}
+
+TEST(GlassCliRender, WritesAPngOfTheRequestedSize) {
+  const fs::path image = fresh("minimal_96x64.png");
+  const Outcome r = run_glass({"render", minimal_scene(), "-o", image.string(), "--size", "96x64"}, "render_size");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(png_of_size(image, 96, 64));
+  EXPECT_TRUE(contains(r.out, image.string())) << r.out;  // "wrote <path> (96x64, ...)"
+  EXPECT_FALSE(contains(r.err, "rendering [")) << "a progress bar on a stderr that is not a terminal";
+}
+
+// A scene that parses but cannot be drawn (its mesh file is missing): exit 1 naming the file,
+// and no image.
+TEST(GlassCliRender, ARenderErrorExitsOneNamingItAndWritesNothing) {
+  const fs::path scene = fresh("missing_mesh_file.json"), image = fresh("missing_mesh_file.png");
+  std::ofstream(scene) << R"({"objects": [{"mesh": {"file": "no_such_mesh.obj"}}]})";
+  const Outcome r = run_glass({"render", scene.string(), "-o", image.string(), "--size", "32x24"}, "missing_mesh_file");
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_EQ(r.err.rfind("glass: ", 0), 0u) << r.err;
+  EXPECT_TRUE(contains(r.err, "no_such_mesh.obj")) << r.err;
+  EXPECT_FALSE(fs::exists(image));
+}
+
+TEST(GlassCliRender, ADebugViewWritesItsImage) {
+  const fs::path image = fresh("minimal_normals.png");
+  const Outcome r = run_glass({"render", minimal_scene(), "-o", image.string(), "--size", "48x32", "--view", "normals",
+                               "--threads", "1", "--quiet"},
+                              "render_view");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(png_of_size(image, 48, 32));
+  EXPECT_EQ(r.out, "") << "--quiet printed something";
+}
+
+TEST(GlassCliRender, StatsPrintsTheCountersAndTheVariants) {
+  const fs::path image = fresh("minimal_stats.png");
+  const Outcome r = run_glass({"render", minimal_scene(), "-o", image.string(), "--size", "64x48", "--stats"}, "stats");
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* name : {"vertices shaded", "triangles in", "triangles clipped", "triangles culled",
+                           "triangles rasterized", "fragments generated", "fragments depth-passed", "fragments shaded",
+                           "texture samples", "texels fetched", "lighting evaluations", "tangent frames generated",
+                           "varying floats interpolated", "mip levels built", "depth buffers allocated",
+                           "shader variants", "time"})
+    EXPECT_TRUE(contains(r.out, name)) << name << "\n" << r.out;
+  // The scene draws something: the fragments-shaded row is not zero.
+  std::istringstream lines(r.out);
+  bool found = false;
+  for (std::string line; std::getline(lines, line);)
+    if (contains(line, "fragments shaded")) {
+      found = true;
+      EXPECT_GT(std::stoull(line.substr(line.find_last_of(' ') + 1)), 0u) << line;
+    }
+  EXPECT_TRUE(found) << r.out;
+}
+
+TEST(GlassCliRender, TracePixelPrintsTheFragmentsAndTheJsonParses) {
+  // The centre pixel, which minimal.json's cube (at the origin, the camera looking at it) covers:
+  // checked below in the image the same run writes.
+  const glass::ivec2 p{32, 24};
+  const std::string pixel = std::to_string(p.x) + "," + std::to_string(p.y);
+  const fs::path image = fresh("minimal_trace.png"), json = fresh("minimal_trace.json");
+  const Outcome r = run_glass({"render", minimal_scene(), "-o", image.string(), "--size", "64x48", "--trace-pixel",
+                               pixel, "--trace-json", json.string(), "--quiet"},
+                              "trace");
+  ASSERT_EQ(r.code, 0) << r.err;
+  glass::Image img;
+  ASSERT_TRUE(png_of_size(image, 64, 48, &img));
+  ASSERT_NE(img.at(p.x, p.y), img.at(0, 0)) << "the cube does not cover pixel " << pixel
+      << " (it has the corner's colour)";
+  // --quiet: stdout is the trace alone, which names the pixel and shows at least one fragment.
+  EXPECT_TRUE(contains(r.out, std::to_string(p.x)) && contains(r.out, std::to_string(p.y))) << r.out;
+  EXPECT_TRUE(contains(r.out, "fragment 0")) << r.out;
+
+  ASSERT_TRUE(fs::exists(json));
+  for (const fs::directory_entry& e : fs::directory_iterator(out_dir()))  // written atomically: no temporary left
+    EXPECT_FALSE(e.path().filename().string().starts_with("minimal_trace.json.")) << e.path();
+  const std::string text = read_text(json);
+  ASSERT_TRUE(nlohmann::json::accept(text)) << "not valid JSON:\n" << text.substr(0, 400);
+  const nlohmann::json doc = nlohmann::json::parse(text);
+  ASSERT_TRUE(doc.is_object()) << text.substr(0, 400);
+  ASSERT_TRUE(doc.contains("fragments")) << text.substr(0, 400);
+  EXPECT_GE(doc["fragments"].size(), 1u) << "no fragment at a pixel the cube covers";
+}
+
+// `glass` alone renders the showcase into out/showcase.png (in the working directory).
+TEST(GlassCliRender, NoCommandRendersTheShowcaseIntoOut) {
+  const fs::path cwd = fresh("no_command");
+  fs::create_directories(cwd);
+  const Outcome r = run_glass({}, "no_command", cwd);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(cwd / "out" / "showcase.png")) << r.out;
+}
+
+}  // namespace
+
+#endif  // GLASS_CLI
