@@ -53,7 +53,8 @@ void process_fragment(RenderTarget& target, const Shader& shader, const Triangle
   const vec3 lambda = screen_barycentrics(t, e);
   const float depth = interpolate_depth(t, lambda);
   if (trace) [[unlikely]]
-    trace_coverage(*trace, t, e, lambda, depth, depth_test ? std::optional<float>(target.depth(x, y)) : std::nullopt);
+    trace_coverage(*trace, t, e, lambda, depth, depth_test ? std::optional<float>(target.depth(x, y)) : std::nullopt,
+                   options.interpolation);
   if (depth_test && !depth_passes(options.depth_compare, depth, target.depth(x, y))) {
     if (trace) [[unlikely]]
       trace->depth_passed = false;
@@ -126,7 +127,8 @@ DrawStats draw(RenderTarget& target, std::span<const Vertex> vertices, std::span
       rasterize_halfspace(t, pixels, [&](int x, int y, const EdgeValues& e) {  // rasterize, then per fragment:
         FragmentTrace* trace = nullptr;
         if (options.trace && x == options.trace->pixel.x && y == options.trace->pixel.y) [[unlikely]]
-          trace = &begin_fragment_trace(*options.trace, options.label, i, k - 1, corners, t);
+          trace = &begin_fragment_trace(*options.trace, options.label, i, k - 1, clipped == ClipResult::clipped,
+                                       corners, t);
         process_fragment(target, shader, t, x, y, e, options, depth_test, std::uint32_t(i), stats,
                          trace);  // depth test, interpolate, shade, write
       });

@@ -52,7 +52,7 @@ std::string PixelTrace::to_text() const {
     out << "\nfragment " << k << ": draw " << f.draw;
     if (!f.draw_label.empty()) out << " (" << f.draw_label << ")";
     out << ", triangle " << f.triangle;
-    if (f.fan_triangle) out << " (clipped, fan triangle " << f.fan_triangle << ")";
+    if (f.clipped) out << " (clipped: fan triangle " << f.fan_triangle << " of the cut polygon)";
     out << "\n";
     for (int i = 0; i < 3; ++i)
       out << "  v" << i << "  clip " << vec(f.clip[std::size_t(i)]) << "  window " << vec(f.window[std::size_t(i)])
@@ -88,6 +88,7 @@ std::string PixelTrace::to_json() const {
     o["draw_label"] = f.draw_label;
     o["triangle"] = f.triangle;
     o["fan_triangle"] = f.fan_triangle;
+    o["clipped"] = f.clipped;
     nlohmann::json vertices = nlohmann::json::array();
     for (std::size_t i = 0; i < 3; ++i)
       vertices.push_back({{"clip", json_vec(&f.clip[i][0], 4)},

@@ -29,7 +29,8 @@ struct FragmentTrace {
   std::string draw_label{};       // what the caller called it (render(): the object's name)
   std::uint64_t triangle = 0;   // index of the triangle in the draw's index list (gl_PrimitiveID)
   int fan_triangle = 0;         // which triangle of the clipped polygon's fan (0 when not clipped)
-  std::array<vec4, 3> clip{};   // the triangle's clip-space positions, before clipping
+  bool clipped = false;         // the clipper cut the triangle (its window vertices are the cut polygon's)
+  std::array<vec4, 3> clip{};   // the triangle's clip-space positions, before clipping, as submitted
   std::array<std::array<std::int64_t, 2>, 3> fixed{};  // the snapped window vertices, in 1/256 pixel
   std::array<vec2, 3> window{};  // the same in pixels
   std::array<std::int64_t, 3> edges{};  // E0, E1, E2 at the pixel centre, in 1/256² pixel units

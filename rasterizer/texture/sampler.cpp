@@ -124,7 +124,8 @@ vec4 minify(const Texture& t, vec2 uv, float lod, const SamplerState& s) {
       if (lod >= float(last)) return filter(t.level(last));
       const int d = int(std::floor(lod));
       const float f = lod - float(d);
-      return filter(t.level(d)) * (1 - f) + filter(t.level(d + 1)) * f;
+      const vec4 finer = filter(t.level(d)), coarser = filter(t.level(d + 1));  // in this order: traces list finer first
+      return finer * (1 - f) + coarser * f;
     }
   }
   return vec4(0);
