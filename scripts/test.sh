@@ -1,22 +1,27 @@
 #!/usr/bin/env bash
 # Quick start, command 2: set up, build, and run the whole test suite:
 #   1. the tests, Release build (ctest --preset release);
-#   2. Debug equals Release: the golden scenes rendered by a Debug (-O0) build, byte for byte
+#   2. the installed package: the library installed (cmake --install) and examples/autograder,
+#      a course's own project, built against it with find_package(glass) and tested
+#      (scripts/consumer.sh);
+#   3. Debug equals Release: the golden scenes rendered by a Debug (-O0) build, byte for byte
 #      the Release renders (scripts/debug_equals_release.sh);
-#   3. the tests again under AddressSanitizer + UndefinedBehaviorSanitizer (the asan preset);
-#   4. each libFuzzer target for a bounded time (scripts/fuzz.sh; clang).
+#   4. the tests again under AddressSanitizer + UndefinedBehaviorSanitizer (the asan preset);
+#   5. each libFuzzer target for a bounded time (scripts/fuzz.sh; clang).
 # `bash scripts/test.sh --quick` runs step 1 only (the edit-compile-test loop).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 bash scripts/setup.sh
 step() { echo "== $1 (after ${SECONDS} s)"; }
-step "1/4 tests (Release)"
+step "1/5 tests (Release)"
 ctest --preset release
 [ "${1:-}" = "--quick" ] && exit 0
-step "2/4 Debug equals Release"
+step "2/5 the installed package and a consumer project"
+bash scripts/consumer.sh
+step "3/5 Debug equals Release"
 bash scripts/debug_equals_release.sh
-step "3/4 tests under AddressSanitizer + UBSan"
+step "4/5 tests under AddressSanitizer + UBSan"
 cmake --workflow --preset asan
-step "4/4 fuzzing"
+step "5/5 fuzzing"
 if [ -f scripts/fuzz.sh ]; then bash scripts/fuzz.sh "${GLASS_FUZZ_SECONDS:-30}"; else echo "(no fuzzers yet)"; fi
 echo "== whole suite passed in ${SECONDS} s"
