@@ -119,21 +119,46 @@ struct SceneShader {
   NormalMapConvention convention = NormalMapConvention::opengl;
 
   // shade() (reflectance.hpp) with only this variant's terms: the same sum in the same order.
-  vec3 light(const Material& m, vec3 p, vec3 n) const {
+  vec3 light(const Material& m, vec3 p, vec3 n, const mat3* tbn = nullptr) const {
     const vec3 v = safe_normalize(eye - p, n);
     vec3 c = lights->ambient * m.diffuse;
+    if (tracing()) [[unlikely]]
+      trace_vector("v (to the eye)", v, tbn);
     if constexpr (F.point_lights) {
       for (const PointLight& l : lights->points) {
         const vec3 to_light = l.position - p;
         const float d = glm::length(to_light);
         if (!(d > 0)) continue;
+        if (tracing()) [[unlikely]]
+          trace_light(m, n, safe_normalize(to_light), v, l.color * attenuation(l, d), tbn);
         c += l.color * attenuation(l, d) * term(m, n, safe_normalize(to_light), v);
       }
     }
     if constexpr (F.directional_lights) {
-      for (const DirectionalLight& l : lights->directionals) c += l.color * term(m, n, safe_normalize(-l.direction), v);
+      for (const DirectionalLight& l : lights->directionals) {
+        if (tracing()) [[unlikely]]
+          trace_light(m, n, safe_normalize(-l.direction), v, l.color, tbn);
+        c += l.color * term(m, n, safe_normalize(-l.direction), v);
+      }
     }
+    if (tracing()) [[unlikely]]
+      trace("lit colour", c);
     return c;
+  }
+
+  // For a traced fragment only: a vector in world space, and in tangent space when there is a frame.
+  static void trace_vector(const char* name, vec3 w, const mat3* tbn) {
+    trace(name, w);
+    if (tbn) trace((std::string(name) + " in tangent space").c_str(), glm::transpose(*tbn) * w);
+  }
+  // One light's inputs and terms, recomputed for the trace (the lit colour is computed as untraced).
+  static void trace_light(const Material& m, vec3 n, vec3 l, vec3 v, vec3 radiance, const mat3* tbn) {
+    trace_vector("l (to the light)", l, tbn);
+    trace("radiance", radiance);
+    trace("diffuse term n.l", lambert(n, l));
+    if constexpr (F.specular)
+      trace("specular term", m.specular_model == Specular::phong ? phong_specular(n, l, v, m.shininess)
+                                                                 : blinn_phong_specular(n, l, v, m.shininess));
   }
 
   // reflected() (reflectance.hpp), with the specular lobe only in variants that have one.
@@ -235,7 +260,7 @@ struct SceneShader {
         trace("base_color", texel);
         m.diffuse *= vec3(texel);
       }
-      return vec4(light(m, in.world_position, n), 1.0f);
+      return vec4(light(m, in.world_position, n, &tbn), 1.0f);
     } else {
       // Flat: the provoking vertex's position and normal (GLSL `flat`), the uv interpolated.
       const Varyings at = [&] {
