@@ -9,7 +9,9 @@
 // difference across a render. Counting is one integer addition where the work is done.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <utility>
 #include <ostream>
 
 namespace glass {
@@ -29,6 +31,17 @@ struct SimulationCounters {
 };
 
 std::ostream& operator<<(std::ostream& out, const SimulationCounters& c);
+
+// Each counter's name and member, in the order above: the one list printing and arithmetic use.
+inline constexpr std::array<std::pair<const char*, std::uint64_t SimulationCounters::*>, 7> kCounterFields{{
+    {"texture samples", &SimulationCounters::texture_samples},
+    {"texels fetched", &SimulationCounters::texels_fetched},
+    {"lighting evaluations", &SimulationCounters::lighting_evaluations},
+    {"tangent frames generated", &SimulationCounters::tangent_frames_generated},
+    {"varying floats interpolated", &SimulationCounters::varying_floats_interpolated},
+    {"mip levels built", &SimulationCounters::mip_levels_built},
+    {"depth buffers allocated", &SimulationCounters::depth_buffers_allocated},
+}};
 
 namespace detail {
 inline thread_local SimulationCounters thread_counters;

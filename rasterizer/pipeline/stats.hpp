@@ -3,7 +3,9 @@
 // near plane can become two.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <utility>
 #include <ostream>
 
 namespace glass {
@@ -27,5 +29,21 @@ struct DrawStats {
 };
 
 std::ostream& operator<<(std::ostream& out, const DrawStats& s);
+
+// Each count's name and member, in the order above: the one list printing and arithmetic use.
+inline constexpr std::array<std::pair<const char*, std::uint64_t DrawStats::*>, 12> kDrawStatFields{{
+    {"vertices shaded", &DrawStats::vertices_shaded},
+    {"triangles in", &DrawStats::triangles_in},
+    {"triangles non-finite", &DrawStats::triangles_nonfinite},
+    {"triangles outside", &DrawStats::triangles_outside},
+    {"triangles clipped", &DrawStats::triangles_clipped},
+    {"triangles culled", &DrawStats::triangles_culled},
+    {"triangles zero-area", &DrawStats::triangles_zero_area},
+    {"triangles rasterized", &DrawStats::triangles_rasterized},
+    {"fragments generated", &DrawStats::fragments_generated},
+    {"fragments depth-passed", &DrawStats::fragments_depth_passed},
+    {"fragments shaded", &DrawStats::fragments_shaded},
+    {"fragments discarded", &DrawStats::fragments_discarded},
+}};
 
 }  // namespace glass

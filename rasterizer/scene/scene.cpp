@@ -8,30 +8,41 @@
 namespace glass {
 
 namespace {
-constexpr std::array<std::pair<View, const char*>, 11> kViews{{
-    {View::color, "color"},
-    {View::depth, "depth"},
-    {View::normals, "normals"},
-    {View::tangents, "tangents"},
-    {View::bitangents, "bitangents"},
-    {View::handedness, "handedness"},
-    {View::uvs, "uvs"},
-    {View::mip_level, "mip_level"},
-    {View::overdraw, "overdraw"},
-    {View::triangle_ids, "triangle_ids"},
-    {View::wireframe, "wireframe"},
+struct ViewInfo {
+  View view;
+  const char* name;
+  const char* description;  // one line, for `glass views`
+};
+constexpr std::array<ViewInfo, 11> kViews{{
+    {View::color, "color", "the scene as lit"},
+    {View::depth, "depth", "window depth, near white to far black"},
+    {View::normals, "normals", "world-space shading normal, n*0.5 + 0.5"},
+    {View::tangents, "tangents", "world-space tangent, t*0.5 + 0.5 (black without tangents)"},
+    {View::bitangents, "bitangents", "world-space bitangent, b*0.5 + 0.5"},
+    {View::handedness, "handedness", "tangent w: +1 green, -1 red, no tangent black"},
+    {View::uvs, "uvs", "texture coordinates (u, v, 0), wrapped into [0, 1)"},
+    {View::mip_level, "mip_level", "the texture's level of detail, a colour per level"},
+    {View::overdraw, "overdraw", "fragments per pixel before the depth test, a heat ramp"},
+    {View::triangle_ids, "triangle_ids", "a colour per triangle"},
+    {View::wireframe, "wireframe", "the colour image with the triangle edges drawn over it"},
 }};
 }  // namespace
 
 const char* view_name(View view) {
-  for (const auto& [v, name] : kViews)
+  for (const auto& [v, name, description] : kViews)
     if (v == view) return name;
+  return "?";
+}
+
+const char* view_description(View view) {
+  for (const auto& [v, name, description] : kViews)
+    if (v == view) return description;
   return "?";
 }
 
 View parse_view(const std::string& name) {
   std::string names;
-  for (const auto& [v, n] : kViews) {
+  for (const auto& [v, n, description] : kViews) {
     if (name == n) return v;
     names += names.empty() ? "" : ", ";
     names += n;

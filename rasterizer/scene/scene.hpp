@@ -134,6 +134,7 @@ struct Scene {
 // parse_view throws glass::Error listing the names.
 const char* view_name(View view);
 View parse_view(const std::string& name);
+const char* view_description(View view);  // one line, as `glass views` prints it
 const char* shading_model_name(ShadingModel model);
 
 }  // namespace glass

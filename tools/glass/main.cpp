@@ -42,21 +42,6 @@ namespace glass_cli {
 namespace fs = std::filesystem;
 using glass::View;
 
-// One line for each debug view (`glass views`); the names are view_name()'s.
-constexpr std::array<std::pair<View, const char*>, 11> kViewHelp{{
-    {View::color, "the scene as lit"},
-    {View::depth, "window depth, near white to far black"},
-    {View::normals, "world-space shading normal, n*0.5 + 0.5"},
-    {View::tangents, "world-space tangent, t*0.5 + 0.5 (black without tangents)"},
-    {View::bitangents, "world-space bitangent, b*0.5 + 0.5"},
-    {View::handedness, "tangent w: +1 green, -1 red, no tangent black"},
-    {View::uvs, "texture coordinates (u, v, 0), wrapped into [0, 1)"},
-    {View::mip_level, "the texture's level of detail, a colour per level"},
-    {View::overdraw, "fragments per pixel before the depth test, a heat ramp"},
-    {View::triangle_ids, "a colour per triangle"},
-    {View::wireframe, "the colour image with the triangle edges drawn over it"},
-}};
-
 // A whole non-negative decimal integer: no sign, no space, nothing after it.
 std::optional<int> parse_int(std::string_view s) {
   if (s.empty() || !std::isdigit(static_cast<unsigned char>(s.front()))) return std::nullopt;
@@ -195,27 +180,9 @@ void print_stats(const glass::Scene& scene, const glass::RenderResult& r, int sa
   std::printf("pipeline (all draws of %s", image.string().c_str());
   if (samples > 1) std::printf(", at %d samples per pixel", samples);
   std::printf(")\n");
-  row("vertices shaded", s.vertices_shaded);
-  row("triangles in", s.triangles_in);
-  row("triangles non-finite", s.triangles_nonfinite);
-  row("triangles outside", s.triangles_outside);
-  row("triangles clipped", s.triangles_clipped);
-  row("triangles culled", s.triangles_culled);
-  row("triangles zero-area", s.triangles_zero_area);
-  row("triangles rasterized", s.triangles_rasterized);
-  row("fragments generated", s.fragments_generated);
-  row("fragments depth-passed", s.fragments_depth_passed);
-  row("fragments shaded", s.fragments_shaded);
-  row("fragments discarded", s.fragments_discarded);
-  const glass::SimulationCounters& c = r.counters;
+  for (const auto& [name, member] : glass::kDrawStatFields) row(name, s.*member);
   std::printf("simulated effects\n");
-  row("texture samples", c.texture_samples);
-  row("texels fetched", c.texels_fetched);
-  row("lighting evaluations", c.lighting_evaluations);
-  row("tangent frames generated", c.tangent_frames_generated);
-  row("varying floats interpolated", c.varying_floats_interpolated);
-  row("mip levels built", c.mip_levels_built);
-  row("depth buffers allocated", c.depth_buffers_allocated);
+  for (const auto& [name, member] : glass::kCounterFields) row(name, r.counters.*member);
   std::printf("shader variants\n");
   for (std::size_t i = 0; i < r.variants.size(); ++i) {
     std::string name = i < scene.objects.size() ? scene.objects[i].name : std::string();
@@ -320,7 +287,8 @@ int run_render(const RenderArgs& args) {
 }
 
 void list_views() {
-  for (const auto& [view, help] : kViewHelp) std::printf("  %-14s %s\n", glass::view_name(view), help);
+  for (int v = 0; v <= int(View::wireframe); ++v)
+    std::printf("  %-14s %s\n", glass::view_name(View(v)), glass::view_description(View(v)));
 }
 
 }  // namespace glass_cli
