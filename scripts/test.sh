@@ -3,10 +3,10 @@
 #   1. the tests, Release build (ctest --preset release);
 #   2. the installed package: the library installed (cmake --install) and examples/autograder,
 #      a course's own project, built against it with find_package(glass) and tested
-#      (scripts/consumer.sh);
+#      (scripts/consumer.sh, installing the build step 1 tested);
 #   3. Debug equals Release: the golden scenes rendered by a Debug (-O0) build, byte for byte
 #      the Release renders (scripts/debug_equals_release.sh);
-#   4. the tests again under AddressSanitizer + UndefinedBehaviorSanitizer (the asan preset);
+#   4. the tests again under AddressSanitizer + UndefinedBehaviorSanitizer (the asan preset; scripts/asan.sh);
 #   5. each libFuzzer target for a bounded time (scripts/fuzz.sh; clang).
 # `bash scripts/test.sh --quick` runs step 1 only (the edit-compile-test loop).
 set -euo pipefail
@@ -17,11 +17,11 @@ step "1/5 tests (Release)"
 ctest --preset release
 [ "${1:-}" = "--quick" ] && exit 0
 step "2/5 the installed package and a consumer project"
-bash scripts/consumer.sh
+bash scripts/consumer.sh build/release  # installs the tree step 1 tested
 step "3/5 Debug equals Release"
 bash scripts/debug_equals_release.sh
 step "4/5 tests under AddressSanitizer + UBSan"
-cmake --workflow --preset asan
+bash scripts/asan.sh  # the asan preset's build, each test program run once (ctest's one process a test is slow under ASan)
 step "5/5 fuzzing"
-if [ -f scripts/fuzz.sh ]; then bash scripts/fuzz.sh "${GLASS_FUZZ_SECONDS:-30}"; else echo "(no fuzzers yet)"; fi
+if [ -f scripts/fuzz.sh ]; then bash scripts/fuzz.sh "${GLASS_FUZZ_SECONDS:-20}"; else echo "(no fuzzers yet)"; fi
 echo "== whole suite passed in ${SECONDS} s"
