@@ -90,34 +90,36 @@ std::vector<std::shared_ptr<const Mesh>> load_meshes(const Scene& scene, std::si
   return meshes;
 }
 
-std::shared_ptr<const Texture> load_slot(const Scene& scene, const TextureSlot& slot, ColorRole role) {
-  if (slot.texture) return slot.texture;
-  return std::make_shared<const Texture>(load_texture(resolve(scene, slot.path), role));
-}
-
-// Textures shared by several materials are loaded once per render.
+// The texture files a render reads, each loaded once however many materials name it.
 struct TextureCache {
-  std::map<std::pair<std::string, int>, std::shared_ptr<const Texture>> loaded;
-  std::shared_ptr<const Texture> get(const Scene& scene, const TextureSlot& slot, ColorRole role, float height = 0,
-                                     bool is_height = false) {
-    if (slot.texture && !is_height) return slot.texture;
-    const std::string key = (slot.texture ? std::to_string(reinterpret_cast<std::uintptr_t>(slot.texture.get()))
-                                          : resolve(scene, slot.path).string()) +
-                            (is_height ? "#height" + std::to_string(height) : "");
-    auto& t = loaded[{key, int(role)}];
-    if (t) return t;
-    if (!is_height) return t = load_slot(scene, slot, role);
-    // A height map: the picture as loaded (rows top to bottom), turned into a normal map.
-    const Image heights = slot.texture ? Image() : load_image(resolve(scene, slot.path), ColorRole::data);
-    if (slot.texture) {
-      // An in-memory height texture: its level 0 back in image row order.
-      const Texture& src = *slot.texture;
-      Image img(src.width(), src.height());
-      for (int j = 0; j < src.height(); ++j)
-        for (int i = 0; i < src.width(); ++i) img.at(i, src.height() - 1 - j) = src.texel(i, j);
-      return t = std::make_shared<const Texture>(Texture(height_to_normal_map(img, height)));
+  std::map<std::string, std::shared_ptr<const Texture>> loaded;  // by path and role (or height strength)
+
+  std::shared_ptr<const Texture> texture(const Scene& scene, const TextureSlot& slot, ColorRole role) {
+    if (slot.texture) return slot.texture;
+    const std::filesystem::path path = resolve(scene, slot.path);
+    auto& t = loaded[path.string() + (role == ColorRole::color ? "#color" : "#data")];
+    if (!t) t = std::make_shared<const Texture>(load_texture(path, role));
+    return t;
+  }
+
+  // A height map turned into a normal map (height_to_normal_map), once per file and strength.
+  std::shared_ptr<const Texture> normal_map_from_heights(const Scene& scene, const TextureSlot& slot, float strength) {
+    const std::string source = slot.texture ? "in memory " + std::to_string(std::uintptr_t(slot.texture.get()))
+                                            : resolve(scene, slot.path).string();
+    auto& t = loaded[source + "#height" + std::to_string(strength)];  // kept here: the sampler points into it
+    if (!t) {
+      const Image heights = slot.texture ? image_of(*slot.texture) : load_image(resolve(scene, slot.path), ColorRole::data);
+      t = std::make_shared<const Texture>(height_to_normal_map(heights, strength));
     }
-    return t = std::make_shared<const Texture>(Texture(height_to_normal_map(heights, height)));
+    return t;
+  }
+
+  // A texture's level 0 back in image row order (row 0 the top), as height_to_normal_map reads it.
+  static Image image_of(const Texture& src) {
+    Image img(src.width(), src.height());
+    for (int j = 0; j < src.height(); ++j)
+      for (int i = 0; i < src.width(); ++i) img.at(i, src.height() - 1 - j) = src.texel(i, j);
+    return img;
   }
 };
 
@@ -181,11 +183,11 @@ std::unique_ptr<RenderJob> begin_render(const Scene& scene, const RenderOptions&
     o.object = &scene.objects[i];
     o.meshes = load_meshes(scene, i);
     if (m.base_color)
-      o.base_color = Sampler2D{textures.get(scene, *m.base_color, ColorRole::color).get(), m.base_color->sampler};
+      o.base_color = Sampler2D{textures.texture(scene, *m.base_color, ColorRole::color).get(), m.base_color->sampler};
     if (m.normal_map)
-      o.normal_map = Sampler2D{textures.get(scene, *m.normal_map, ColorRole::data).get(), m.normal_map->sampler};
+      o.normal_map = Sampler2D{textures.texture(scene, *m.normal_map, ColorRole::data).get(), m.normal_map->sampler};
     else if (m.height_map)
-      o.normal_map = Sampler2D{textures.get(scene, *m.height_map, ColorRole::data, m.height_strength, true).get(),
+      o.normal_map = Sampler2D{textures.normal_map_from_heights(scene, *m.height_map, m.height_strength).get(),
                                m.height_map->sampler};
     // Tangents only where a normal map will use them (or a tangent view shows them).
     if (m.shading == ShadingModel::normal_mapped || (view_needs_tangents && o.normal_map)) {
