@@ -42,6 +42,7 @@ add_library(glass
   rasterizer/pipeline/debug_break.cpp
   rasterizer/pipeline/render_target.cpp
   rasterizer/pipeline/stats.cpp
+  rasterizer/pipeline/tiles.cpp
   rasterizer/pipeline/trace.cpp
   rasterizer/scene/render.cpp
   rasterizer/scene/render_variants_flat.cpp

@@ -380,8 +380,8 @@ TEST(RasterizeHalfspace, RotatedJitteredGridsTileTheirRectangle) {
 
 TEST(RasterizeHalfspace, TilesTogetherEmitWhatOneCallEmits) {
   // Rasterizing rectangle by rectangle (as tiles would) emits the same pixels with the
-  // same edge values as one call over the target, each pixel inside its own tile, rows
-  // top to bottom and each row left to right.
+  // same edge values as one call over the target, each pixel inside its own tile, in the
+  // documented order: 8x8 blocks row by row, in a block rows top to bottom, left to right.
   const unsigned seed = 5;
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> coord(-20, kSize + 20);
@@ -406,17 +406,67 @@ TEST(RasterizeHalfspace, TilesTogetherEmitWhatOneCallEmits) {
     for (int ty = 0; ty < kSize; ty += 23)
       for (int tx = 0; tx < kSize; tx += 37) {
         const Rect tile{tx, ty, std::min(tx + 37, kSize), std::min(ty + 23, kSize)};
-        int last_x = -1, last_y = -1;
+        std::array<int, 4> last{-1, -1, -1, -1};  // (block row, block column, y, x) of the last pixel
         glass::rasterize_halfspace(t, tile, [&](int x, int y, const glass::EdgeValues& e) {
           ASSERT_TRUE(tile.contains(x, y));
-          ASSERT_TRUE(y > last_y || (y == last_y && x > last_x)) << "order";
-          last_x = x, last_y = y;
+          const std::array<int, 4> key{y / glass::kCoverageBlock, x / glass::kCoverageBlock, y, x};
+          ASSERT_LT(last, key) << "order";
+          last = key;
           ASSERT_FALSE(tiled[std::size_t(y * kSize + x)]) << "pixel emitted twice";
           tiled[std::size_t(y * kSize + x)] = e;
         });
       }
     ASSERT_TRUE(tiled == whole) << "the tiles emitted other pixels or edge values than one call";
   }
+}
+
+TEST(RasterizeHalfspace, BlocksEmitExactlyWhatTestingEveryPixelEmits) {
+  // The 8x8 block skipping and accepting is an optimisation only: against the definition
+  // (every pixel of rect ∩ bounds tested on its own), for big triangles (many blocks fully in
+  // or out), small ones and slivers, in rectangles that are not block-aligned.
+  const unsigned seed = 11;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> coord(-60, kSize + 60), jitter(-3, 3);
+  std::uniform_int_distribution<int> edge(0, kSize);
+  int triangles = 0;
+  std::size_t pixels = 0;
+  for (int trial = 0; trial < 600; ++trial) {
+    SCOPED_TRACE("seed " + std::to_string(seed) + ", trial " + std::to_string(trial));
+    const dvec2 a = snap({coord(rng), coord(rng)});
+    const dvec2 b = trial % 3 == 0 ? snap(a + dvec2(jitter(rng), jitter(rng))) : snap({coord(rng), coord(rng)});
+    const dvec2 c = trial % 5 == 0 ? snap(b + (b - a) * 0.5 + dvec2(jitter(rng), jitter(rng)) * 0.01)
+                                   : snap({coord(rng), coord(rng)});
+    Triangle<0> t;
+    if (glass::setup_triangle<0>({to_clip(a), {}}, {to_clip(b), {}}, {to_clip(c), {}}, {}, kTarget, Cull::none, t) !=
+        SetupResult::ok)
+      continue;
+    ++triangles;
+    int x0 = edge(rng), x1 = edge(rng), y0 = edge(rng), y1 = edge(rng);
+    if (trial % 4 == 0) x0 = 0, y0 = 0, x1 = kSize, y1 = kSize;
+    const Rect rect{std::min(x0, x1), std::min(y0, y1), std::max(x0, x1), std::max(y0, y1)};
+    std::vector<std::array<std::int64_t, 5>> expected, got;
+    const Rect r = glass::intersect(t.bounds, rect);
+    for (int y = r.y0; y < r.y1; ++y)
+      for (int x = r.x0; x < r.x1; ++x) {
+        const std::int64_t cx = x * glass::kSubpixelScale + glass::kSubpixelScale / 2,
+                           cy = y * glass::kSubpixelScale + glass::kSubpixelScale / 2;
+        std::array<std::int64_t, 3> e;
+        bool in = true;
+        for (int i = 0; i < 3; ++i) {
+          e[std::size_t(i)] = t.edges[std::size_t(i)].at(cx, cy);
+          in = in && e[std::size_t(i)] >= t.edges[std::size_t(i)].min_inside;
+        }
+        if (in) expected.push_back({y, x, e[0], e[1], e[2]});
+      }
+    glass::rasterize_halfspace(t, rect, [&](int x, int y, const glass::EdgeValues& e) {
+      got.push_back({y, x, e[0], e[1], e[2]});
+    });
+    std::sort(got.begin(), got.end());
+    ASSERT_EQ(got, expected);
+    pixels += expected.size();
+  }
+  EXPECT_GE(triangles, 500);
+  EXPECT_GT(pixels, std::size_t(64 * 1000));  // big triangles: whole blocks inside, the accept path exercised
 }
 
 }  // namespace

@@ -15,10 +15,12 @@
 #include "interpolate.hpp"
 #include "options.hpp"
 #include "rasterize_halfspace.hpp"
+#include "rasterize_scanline.hpp"
 #include "render_target.hpp"
 #include "setup.hpp"
 #include "shader.hpp"
 #include "stats.hpp"
+#include "tiles.hpp"
 #include "trace.hpp"
 #include "trace_record.hpp"
 #include "vertex_stage.hpp"
@@ -78,6 +80,65 @@ void process_fragment(RenderTarget& target, const Shader& shader, const Triangle
     trace->written = true;
 }
 
+// Primitive assembly, clipping and setup of input triangle i: calls emit(t, fan, clipped)
+// for each triangle of the clipped polygon's fan that setup keeps.
+template <class V, class Emit>
+void set_up_primitive(const std::vector<VertexOut<V>>& shaded, std::span<const std::uint32_t> indices, std::size_t i,
+                      const ClipPlanes& planes, const Rect& viewport, Cull cull, DrawStats& stats, Emit&& emit) {
+  constexpr int N = varying_count<V>;
+  auto corners = assemble_triangle(shaded, indices, i);  // primitive assembly
+  ++stats.triangles_in;
+  if (!is_finite(corners[0].position) || !is_finite(corners[1].position) || !is_finite(corners[2].position)) {
+    ++stats.triangles_nonfinite;
+    return;
+  }
+  rescale_tiny_w(corners);  // homogeneous: the same triangle, with w clear of the w >= kMinW plane
+  ClipPolygon<N> polygon;  // clip
+  const ClipResult clipped = clip_triangle(corners[0], corners[1], corners[2], planes, polygon);
+  if (clipped == ClipResult::outside) {
+    ++stats.triangles_outside;
+    return;
+  }
+  if (clipped == ClipResult::clipped) ++stats.triangles_clipped;
+  for (int k = 1; k + 1 < polygon.count; ++k) {  // the clipped polygon as a fan
+    Triangle<N> t;                               // setup
+    const SetupResult setup = setup_triangle(polygon.vertices[0], polygon.vertices[std::size_t(k)],
+                                             polygon.vertices[std::size_t(k) + 1], corners[0].varyings, viewport, cull, t);
+    if (setup == SetupResult::culled) ++stats.triangles_culled;
+    if (setup == SetupResult::zero_area) ++stats.triangles_zero_area;
+    if (setup != SetupResult::ok) continue;
+    ++stats.triangles_rasterized;
+    emit(t, k - 1, clipped == ClipResult::clipped);
+  }
+}
+
+// The rasterizer DrawOptions::rasterizer names; both cover the same pixels with the same values.
+template <int N, class Emit>
+void rasterize(const Triangle<N>& t, const Rect& rect, Rasterizer rasterizer, Emit&& emit) {
+  if (rasterizer == Rasterizer::scanline)
+    rasterize_scanline(t, rect, emit);
+  else
+    rasterize_halfspace(t, rect, emit);
+}
+
+// Rasterizes one set-up triangle within `rect`, and per covered pixel the depth test,
+// interpolation, the fragment shader and the write (process_fragment).
+template <class Shader, class V = varyings_of<Shader>>
+void rasterize_and_shade(RenderTarget& target, const Shader& shader, const SetUpTriangle<varying_count<V>>& s,
+                         const Rect& rect, const DrawOptions& options, bool depth_test,
+                         const std::vector<VertexOut<V>>& shaded, std::span<const std::uint32_t> indices,
+                         DrawStats& stats) {
+  rasterize(s.triangle, rect, options.rasterizer, [&](int x, int y, const EdgeValues& e) {
+    FragmentTrace* trace = nullptr;
+    if (options.trace && x == options.trace->pixel.x && y == options.trace->pixel.y) [[unlikely]] {
+      auto corners = assemble_triangle(shaded, indices, s.primitive);
+      rescale_tiny_w(corners);
+      trace = &begin_fragment_trace(*options.trace, options.label, s.primitive, s.fan, s.clipped, corners, s.triangle);
+    }
+    process_fragment(target, shader, s.triangle, x, y, e, options, depth_test, s.primitive, stats, trace);
+  });
+}
+
 template <class Shader, class Vertex>
 DrawStats draw(RenderTarget& target, std::span<const Vertex> vertices, std::span<const std::uint32_t> indices,
                const Shader& shader, const DrawOptions& options = {}) {
@@ -94,45 +155,26 @@ DrawStats draw(RenderTarget& target, std::span<const Vertex> vertices, std::span
   const Rect pixels = draw_pixels(target, viewport, options);
   const ClipPlanes planes = make_clip_planes(guard_band(viewport.width()), guard_band(viewport.height()));
   const bool depth_test = options.depth_test && target.has_depth();
+  const int threads = resolve_threads(options.threads);
+  check_tile_size(options.tile_size);
+  const std::size_t triangle_count = indices.size() / 3;
   DrawStats stats;
 
-  const auto shaded = run_vertex_stage(vertices, shader);  // vertex stage
+  const auto shaded = run_vertex_stage(vertices, shader, threads);  // vertex stage
   stats.vertices_shaded = shaded.size();
-
-  for (std::size_t i = 0; i < indices.size() / 3; ++i) {
-    auto corners = assemble_triangle(shaded, indices, i);  // primitive assembly
-    ++stats.triangles_in;
-    if (!is_finite(corners[0].position) || !is_finite(corners[1].position) || !is_finite(corners[2].position)) {
-      ++stats.triangles_nonfinite;
-      continue;
-    }
-    rescale_tiny_w(corners);  // homogeneous: the same triangle, with w clear of the w >= kMinW plane
-    ClipPolygon<N> polygon;  // clip
-    const ClipResult clipped = clip_triangle(corners[0], corners[1], corners[2], planes, polygon);
-    if (clipped == ClipResult::outside) {
-      ++stats.triangles_outside;
-      continue;
-    }
-    if (clipped == ClipResult::clipped) ++stats.triangles_clipped;
-
-    for (int k = 1; k + 1 < polygon.count; ++k) {  // the clipped polygon as a fan
-      Triangle<N> t;                               // setup
-      const SetupResult setup = setup_triangle(polygon.vertices[0], polygon.vertices[std::size_t(k)],
-                                               polygon.vertices[std::size_t(k) + 1], corners[0].varyings, viewport,
-                                               options.cull, t);
-      if (setup == SetupResult::culled) ++stats.triangles_culled;
-      if (setup == SetupResult::zero_area) ++stats.triangles_zero_area;
-      if (setup != SetupResult::ok) continue;
-      ++stats.triangles_rasterized;
-      rasterize_halfspace(t, pixels, [&](int x, int y, const EdgeValues& e) {  // rasterize, then per fragment:
-        FragmentTrace* trace = nullptr;
-        if (options.trace && x == options.trace->pixel.x && y == options.trace->pixel.y) [[unlikely]]
-          trace = &begin_fragment_trace(*options.trace, options.label, i, k - 1, clipped == ClipResult::clipped,
-                                       corners, t);
-        process_fragment(target, shader, t, x, y, e, options, depth_test, std::uint32_t(i), stats,
-                         trace);  // depth test, interpolate, shade, write
+  const auto set_up = [&](std::size_t i, DrawStats& s, auto&& emit) {  // assemble, clip, set up
+    set_up_primitive(shaded, indices, i, planes, viewport, options.cull, s, emit);
+  };
+  const auto shade = [&](const SetUpTriangle<N>& t, const Rect& rect, DrawStats& s) {  // rasterize, shade, write
+    rasterize_and_shade(target, shader, t, rect, options, depth_test, shaded, indices, s);
+  };
+  if (threads == 1) {  // the single-threaded mode: one triangle after the other, through every stage
+    for (std::size_t i = 0; i < triangle_count; ++i)
+      set_up(i, stats, [&](const Triangle<N>& t, int fan, bool clipped) {
+        shade(SetUpTriangle<N>{t, std::uint32_t(i), fan, clipped}, pixels, stats);
       });
-    }
+  } else {  // tiles.hpp: set up and bin in parallel, then the tiles in parallel
+    stats += draw_tiled<N>(triangle_count, TileGrid(pixels, options.tile_size), threads, set_up, shade);
   }
   counters().varying_floats_interpolated += stats.fragments_shaded * std::uint64_t(N);
   if (options.trace) ++options.trace->draws;

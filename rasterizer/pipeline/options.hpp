@@ -23,6 +23,14 @@ enum class Interpolation {
   flat,           // constant: the provoking vertex's values (the triangle's first vertex)
 };
 
+// Which algorithm turns a set-up triangle into covered pixels. Both take the same snapped
+// fixed-point vertices and the same top-left rule, and cover exactly the same pixels with
+// the same edge values (tests/rasterize_scanline_test.cpp), so the image never depends on it.
+enum class Rasterizer {
+  halfspace,  // Pineda's edge functions over the bounding box, 8x8 blocks at a time (rasterize_halfspace.hpp)
+  scanline,   // the classic algorithm: walk the left and right edges, fill spans (rasterize_scanline.hpp)
+};
+
 struct DrawOptions {
   Cull cull = Cull::none;
   bool depth_test = true;  // ignored (as in GL) when the target has no depth buffer
@@ -31,6 +39,12 @@ struct DrawOptions {
   Interpolation interpolation = Interpolation::perspective;
   std::optional<Rect> viewport = std::nullopt;  // where NDC [-1,1]² lands, in pixels; default: the whole target
   std::optional<Rect> scissor = std::nullopt;   // pixels outside are never written; default: no scissor
+  // Threads that draw (tiles.hpp): 0 = the GLASS_THREADS environment variable if set, else
+  // every core; 1 = the single-threaded mode, the whole draw on the calling thread, triangle
+  // by triangle, for stepping through in a debugger. The image is the same for every count.
+  int threads = 0;
+  int tile_size = 64;  // pixels a side of the screen tiles triangles are binned into (threads != 1)
+  Rasterizer rasterizer = Rasterizer::halfspace;
   PixelTrace* trace = nullptr;  // record every fragment at trace->pixel into it (trace.hpp)
   const char* label = "";       // what the trace calls this draw
 };

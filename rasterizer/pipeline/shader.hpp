@@ -8,6 +8,10 @@
 //   };
 //
 // draw<Shader> is a template on the shader, so both stages inline into the pipeline.
+// With more than one thread (DrawOptions::threads, tiles.hpp) vertex() runs concurrently on
+// different vertices and fragment() on different pixels: both are const, and whatever a
+// shader writes outside itself must be per vertex or per pixel (or atomic). A pixel's
+// fragments always run one after the other, in submission order, on one thread.
 #pragma once
 
 #include <algorithm>

@@ -1,18 +1,26 @@
-// The vertex stage: the shader's vertex() once per vertex of the draw.
+// The vertex stage: the shader's vertex() once per vertex of the draw, in parallel over
+// ranges of vertices when the draw has threads (tiles.hpp); each vertex's result lands in
+// its own slot, so the output is the same for any thread count.
 #pragma once
 
 #include <span>
 #include <vector>
 
 #include "shader.hpp"
+#include "tiles.hpp"
 
 namespace glass {
 
+inline constexpr std::size_t kVertexChunk = 4096;  // vertices one thread shades at a time
+
 template <class Shader, class Vertex>
-std::vector<VertexOut<varyings_of<Shader>>> run_vertex_stage(std::span<const Vertex> vertices, const Shader& shader) {
-  std::vector<VertexOut<varyings_of<Shader>>> out;
-  out.reserve(vertices.size());
-  for (const Vertex& v : vertices) out.push_back(shader.vertex(v));
+std::vector<VertexOut<varyings_of<Shader>>> run_vertex_stage(std::span<const Vertex> vertices, const Shader& shader,
+                                                             int threads = 1) {
+  std::vector<VertexOut<varyings_of<Shader>>> out(vertices.size());
+  parallel_for((vertices.size() + kVertexChunk - 1) / kVertexChunk, threads, [&](std::size_t chunk) {
+    const std::size_t end = std::min(vertices.size(), (chunk + 1) * kVertexChunk);
+    for (std::size_t i = chunk * kVertexChunk; i < end; ++i) out[i] = shader.vertex(vertices[i]);
+  });
   return out;
 }
 

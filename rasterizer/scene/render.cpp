@@ -135,9 +135,9 @@ void check_options(const Scene& scene, const RenderJob& job) {
                 std::to_string(job.samples) + " samples needs a " + std::to_string(job.width * job.factor) + "x" +
                 std::to_string(job.height * job.factor) + " target, over the " + std::to_string(kMaxViewportSize) +
                 " limit per side");
-  const int threads = job.options.threads.value_or(scene.settings.threads);
-  if (threads < 0 || threads > 256)
-    throw Error(name + ": threads must be 0 (all cores) to 256; got " + std::to_string(threads));
+  if (job.threads < 0 || job.threads > kMaxThreads)
+    throw Error(name + ": threads must be 0 (all cores) to " + std::to_string(kMaxThreads) + "; got " +
+                std::to_string(job.threads));
   if (job.options.trace_pixel) {
     const ivec2 p = *job.options.trace_pixel;
     if (p.x < 0 || p.y < 0 || p.x >= job.width || p.y >= job.height)
@@ -170,6 +170,7 @@ std::unique_ptr<RenderJob> begin_render(const Scene& scene, const RenderOptions&
   job->width = options.width.value_or(scene.settings.width);
   job->height = options.height.value_or(scene.settings.height);
   job->samples = options.samples.value_or(scene.settings.samples);
+  job->threads = options.threads.value_or(scene.settings.threads);
   job->factor = job->samples == 64 ? 8 : job->samples == 16 ? 4 : job->samples == 4 ? 2 : 1;
   check_options(scene, *job);
 
@@ -241,6 +242,7 @@ DrawOptions object_draw_options(RenderJob& job, std::size_t object) {
   DrawOptions d;
   d.cull = job.objects[object].object->material.cull;
   d.depth_test = job.scene->settings.depth_test;
+  d.threads = job.threads;
   if (job.trace) {
     d.trace = &*job.trace;
     d.label = job.objects[object].object->name.c_str();

@@ -83,6 +83,7 @@ struct RenderJob {
   RenderOptions options{};
   int width = 0, height = 0;  // of the output
   int samples = 1, factor = 1;  // samples per pixel = factor²
+  int threads = 0;              // DrawOptions::threads: 0 all cores, 1 single-threaded
   std::unique_ptr<RenderTarget> target{};
   std::vector<PreparedObject> objects{};
   std::vector<std::shared_ptr<const Texture>> textures{};  // loaded for this render; the samplers point into them

@@ -30,6 +30,7 @@
 
 #include "../error.hpp"
 #include "../pipeline/setup.hpp"
+#include "../pipeline/tiles.hpp"  // kMaxThreads
 
 namespace glass {
 
@@ -43,9 +44,8 @@ constexpr std::uintmax_t kMaxSceneBytes = 64u << 20;
 // The schema nests six levels deep; the scanner recurses, so it stops well before the stack would.
 constexpr int kMaxDepth = 64;
 
-// Limits, as RenderTarget (kMaxViewportSize), the sampler and the shapes check them.
+// Limits, as RenderTarget (kMaxViewportSize), draw (kMaxThreads), the sampler and the shapes check them.
 constexpr int kMaxImageSide = kMaxViewportSize;
-constexpr int kMaxThreads = 256;
 constexpr int kMaxShapeDivisions = 65536;
 constexpr int kMaxAnisotropy = 16;
 

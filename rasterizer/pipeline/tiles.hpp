@@ -1,0 +1,142 @@
+// Threads, deterministically: the screen cut into tiles, each tile drawn by one thread.
+//
+// A draw with more than one thread (DrawOptions::threads) runs in three steps:
+//   1. the vertex stage, in parallel over ranges of vertices (vertex_stage.hpp);
+//   2. primitive assembly, clipping and setup in parallel over ranges ("chunks") of the
+//      index list, each chunk binning its set-up triangles into the screen tiles their
+//      bounds overlap, in submission order;
+//   3. the tiles in parallel, one thread a tile at a time, each walking the chunks in order
+//      and each chunk's bin in order: every tile sees its triangles in submission order.
+// A pixel belongs to one tile, so it is written by one thread, its fragments in the order a
+// single-threaded draw makes them: the depth test, blending-free writes and a pixel trace
+// see the same sequence, and the image is the same bit for bit for any thread count and any
+// tile size (tests/tiles_test.cpp). Large draws go through steps 2 and 3 in batches of
+// kBatchTriangles input triangles, one batch after the other, so memory stays bounded.
+//
+// What runs on other threads: the shader's vertex() and fragment(), concurrently, on
+// different vertices and pixels (so they must be const in effect: a shader that records
+// per pixel is fine, a shared counter needs an atomic). SimulationCounters (counters.hpp)
+// that work adds on a helper thread are added to the calling thread's, so counting is the
+// same as single-threaded.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "../error.hpp"
+#include "rect.hpp"
+#include "setup.hpp"
+#include "stats.hpp"
+
+namespace glass {
+
+inline constexpr int kMaxThreads = 256;
+inline constexpr int kMinTileSize = 4;
+inline constexpr std::size_t kBatchTriangles = std::size_t{1} << 16;  // input triangles binned at a time
+inline constexpr std::size_t kChunkTriangles = 2048;                  // input triangles one thread sets up at a time
+
+// The threads a draw uses: `requested` if positive; for 0, the GLASS_THREADS environment
+// variable if it is set (a whole number 1..256; anything else is an error naming it), else
+// the machine's cores. Throws glass::Error for a request outside 0..kMaxThreads.
+int resolve_threads(int requested);
+
+// Runs body(i) for every i in [0, count), on up to `threads` threads, the calling thread one
+// of them, and returns when all have run. Which thread runs which i is not fixed, so body's
+// effects must not depend on it. Counters the body adds on other threads are added to the
+// calling thread's counters(). If a body throws, indices not yet started are skipped and an
+// exception thrown is rethrown here. threads <= 1: a plain loop on the calling thread.
+void parallel_for(std::size_t count, int threads, const std::function<void(std::size_t)>& body);
+
+inline void check_tile_size(int tile_size) {
+  if (tile_size < kMinTileSize || tile_size > kMaxViewportSize)
+    throw Error("draw: tile_size " + std::to_string(tile_size) + " is out of range [" + std::to_string(kMinTileSize) +
+                ", " + std::to_string(kMaxViewportSize) + "]");
+}
+
+// One triangle as setup left it, with what a fragment and its trace need to know of it.
+template <int N>
+struct SetUpTriangle {
+  Triangle<N> triangle;
+  std::uint32_t primitive = 0;  // its index in the draw's index list
+  int fan = 0;                  // which triangle of the clipped polygon's fan
+  bool clipped = false;
+};
+
+// The screen tiles: `pixels` (the pixels a draw may write) cut into squares of `size`,
+// row by row; the last row and column may be smaller.
+struct TileGrid {
+  Rect pixels;
+  int size = 64;
+  int columns = 0, rows = 0;
+
+  TileGrid(const Rect& p, int tile_size)
+      : pixels(p), size(tile_size), columns((p.width() + tile_size - 1) / tile_size),
+        rows((p.height() + tile_size - 1) / tile_size) {}
+  std::size_t count() const { return std::size_t(columns) * std::size_t(rows); }
+  Rect tile(std::size_t index) const {
+    const int tx = int(index % std::size_t(columns)), ty = int(index / std::size_t(columns));
+    const int x0 = pixels.x0 + tx * size, y0 = pixels.y0 + ty * size;
+    return {x0, y0, std::min(x0 + size, pixels.x1), std::min(y0 + size, pixels.y1)};
+  }
+  // Calls f(tile index) for each tile `bounds` overlaps, in index order.
+  template <class F>
+  void for_each_overlapped(const Rect& bounds, F&& f) const {
+    const Rect r = intersect(bounds, pixels);
+    if (r.empty()) return;
+    const int tx0 = (r.x0 - pixels.x0) / size, tx1 = (r.x1 - 1 - pixels.x0) / size;
+    const int ty0 = (r.y0 - pixels.y0) / size, ty1 = (r.y1 - 1 - pixels.y0) / size;
+    for (int ty = ty0; ty <= ty1; ++ty)
+      for (int tx = tx0; tx <= tx1; ++tx) f(std::size_t(ty) * std::size_t(columns) + std::size_t(tx));
+  }
+};
+
+// Steps 2 and 3 above for `triangle_count` input triangles.
+//   set_up(i, stats, emit): assembles, clips and sets up input triangle i, calling
+//     emit(const Triangle<N>&, fan, clipped) for each triangle to rasterize;
+//   rasterize(const SetUpTriangle<N>&, tile rect, stats): rasterizes and shades it within the tile.
+// Returns the statistics of both, summed.
+template <int N, class SetUp, class Rasterize>
+DrawStats draw_tiled(std::size_t triangle_count, const TileGrid& grid, int threads, SetUp&& set_up,
+                     Rasterize&& rasterize) {
+  struct Chunk {
+    std::vector<SetUpTriangle<N>> triangles;
+    std::vector<std::vector<std::uint32_t>> bins;  // per tile: indices into `triangles`, in order
+    DrawStats stats;
+  };
+  const std::size_t chunks_per_batch = (std::min(triangle_count, kBatchTriangles) + kChunkTriangles - 1) / kChunkTriangles;
+  std::vector<Chunk> chunks(chunks_per_batch);
+  for (Chunk& c : chunks) c.bins.resize(grid.count());
+  std::vector<DrawStats> tile_stats(grid.count());
+
+  for (std::size_t batch = 0; batch < triangle_count; batch += kBatchTriangles) {
+    const std::size_t batch_end = std::min(triangle_count, batch + kBatchTriangles);
+    const std::size_t used_chunks = (batch_end - batch + kChunkTriangles - 1) / kChunkTriangles;
+    parallel_for(used_chunks, threads, [&](std::size_t c) {  // assemble, clip, set up, bin
+      Chunk& chunk = chunks[c];
+      chunk.triangles.clear();
+      for (auto& bin : chunk.bins) bin.clear();
+      const std::size_t begin = batch + c * kChunkTriangles, end = std::min(batch_end, begin + kChunkTriangles);
+      for (std::size_t i = begin; i < end; ++i)
+        set_up(i, chunk.stats, [&](const Triangle<N>& t, int fan, bool clipped) {
+          const auto index = std::uint32_t(chunk.triangles.size());
+          chunk.triangles.push_back({t, std::uint32_t(i), fan, clipped});
+          grid.for_each_overlapped(t.bounds, [&](std::size_t tile) { chunk.bins[tile].push_back(index); });
+        });
+    });
+    parallel_for(grid.count(), threads, [&](std::size_t tile) {  // rasterize and shade, tile by tile
+      const Rect rect = grid.tile(tile);
+      for (std::size_t c = 0; c < used_chunks; ++c)
+        for (const std::uint32_t index : chunks[c].bins[tile])
+          rasterize(chunks[c].triangles[index], rect, tile_stats[tile]);
+    });
+  }
+  DrawStats stats;
+  for (const Chunk& c : chunks) stats += c.stats;
+  for (const DrawStats& s : tile_stats) stats += s;
+  return stats;
+}
+
+}  // namespace glass
