@@ -27,10 +27,15 @@ float reduce(float u, Wrap wrap) {
   return 0.0f;
 }
 
-vec4 fetch(const MipLevel& level, int i, int j, const SamplerState& s) {
-  ++counters().texels_fetched;
+// Texel (i, j) of the level after the wrap modes, or the border colour; not counted.
+vec4 texel_at(const MipLevel& level, int i, int j, const SamplerState& s) {
   const int a = wrap_index(i, level.width, s.wrap_u), b = wrap_index(j, level.height, s.wrap_v);
   return (a < 0 || b < 0) ? s.border_color : level.texel(a, b);
+}
+
+vec4 fetch(const MipLevel& level, int i, int j, const SamplerState& s) {
+  ++counters().texels_fetched;
+  return texel_at(level, i, j, s);
 }
 
 // For a traced fragment: one texel a sample read, with its weight in that level's filter:
@@ -82,8 +87,19 @@ vec4 sample_bilinear(const MipLevel& level, vec2 uv, const SamplerState& s) {
     trace_texel(level, i, j, (1 - fx) * (1 - fy), s), trace_texel(level, i + 1, j, fx * (1 - fy), s);
     trace_texel(level, i, j + 1, (1 - fx) * fy, s), trace_texel(level, i + 1, j + 1, fx * fy, s);
   }
-  const vec4 bottom = fetch(level, i, j, s) * (1 - fx) + fetch(level, i + 1, j, s) * fx;
-  const vec4 top = fetch(level, i, j + 1, s) * (1 - fx) + fetch(level, i + 1, j + 1, s) * fx;
+  counters().texels_fetched += 4;
+  vec4 t00, t10, t01, t11;
+  if (i >= 0 && j >= 0 && i + 1 < level.width && j + 1 < level.height) [[likely]] {
+    // All four inside the level: every wrap mode reads them as they are, so no index is wrapped
+    // (the same texels as below; wrap_index's integer divisions were most of a sample's time).
+    const vec4* row = &level.texel(i, j);
+    t00 = row[0], t10 = row[1], t01 = row[level.width], t11 = row[level.width + 1];
+  } else {
+    t00 = texel_at(level, i, j, s), t10 = texel_at(level, i + 1, j, s);
+    t01 = texel_at(level, i, j + 1, s), t11 = texel_at(level, i + 1, j + 1, s);
+  }
+  const vec4 bottom = t00 * (1 - fx) + t10 * fx;
+  const vec4 top = t01 * (1 - fx) + t11 * fx;
   return bottom * (1 - fy) + top * fy;
 }
 
