@@ -132,7 +132,7 @@ TEST(Gdb, StopsInTheFragmentShaderOfTheChosenPixelAndPrintsItsVarying) {
   ASSERT_EQ(expected.size(), 1u) << "the front face alone covers the pixel (back faces are culled)";
 
   const std::filesystem::path out = glass::testing::output_dir() / "gdb_test";
-  const Ran r = run("GLASS_BREAK_AT=" + std::to_string(pixel.x) + "," + std::to_string(pixel.y) + " " +
+  const Ran r = run("GLASS_THREADS=1 GLASS_BREAK_AT=" + std::to_string(pixel.x) + "," + std::to_string(pixel.y) + " " +
                     gdb_command("-ex run -ex glass-fragment -ex 'print fragment.pixel' -ex glass-shader "
                                 "-ex 'print f.pixel' -ex 'print f.varyings.texture_coord' -ex 'print f.varyings' "
                                 "-ex kill --args " GDB_SUBJECT " '" +
