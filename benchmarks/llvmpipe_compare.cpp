@@ -1,0 +1,284 @@
+// Glass against Mesa's llvmpipe, side by side on the standard scenes (standard_scenes.hpp):
+//
+//   build/release/benchmarks/llvmpipe_compare [--scene NAME]... [--frames N] [--warmup N]
+//                                             [--threads 1,2] [--size WxH] [--out DIR]
+//                                             [--gl-color rgba32f|srgb8] [--gl-lod implicit|exact]
+//
+// For each scene and thread count T it times `warmup` unmeasured frames, then `frames` measured
+// ones: Glass = clear + draw with DrawOptions::threads = T; llvmpipe = glClear + glDrawElements +
+// glFinish with LP_NUM_THREADS = T. Context creation, shader compilation, upload and read-back
+// are outside the timing for both. llvmpipe reads LP_NUM_THREADS once, when its screen is
+// created (at eglInitialize), so each (scene, T) runs in a forked child that sets it and then
+// creates its own EGL display; the child hands its time and image back through shared memory.
+// The images are compared as Glass saves them, 8-bit sRGB (PSNR, and the share of pixels whose
+// largest channel difference exceeds 1 and 8 levels). It prints; it never fails for speed.
+// GL draws into RGBA32F by default, the linear floats a Glass RenderTarget holds, so both do the
+// same work; --gl-color srgb8 gives llvmpipe an SRGB8_ALPHA8 buffer (encoded on write, as a
+// window's), its faster 8-bit path, to show what that costs. --gl-lod exact makes the textured
+// shaders pass Glass's level of detail to textureLod (gl_renderer.hpp's GlLod), to show that the
+// remaining difference in those scenes is llvmpipe's approximate log2.
+// Exit status 1 only on an error (no EGL / llvmpipe: the message names the missing packages).
+#include <sys/mman.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "gl_renderer.hpp"
+#include "standard_scenes.hpp"
+
+namespace {
+
+using glass::bench::StandardScene;
+
+struct Options {
+  std::vector<std::string> scenes;
+  int frames = 10, warmup = 2;
+  std::vector<int> threads{1, 2};
+  int width = 1920, height = 1080;
+  std::string out;
+  glass::bench::GlOptions gl;
+};
+
+void usage(std::ostream& o) {
+  o << "usage: llvmpipe_compare [--scene NAME]... [--frames N] [--warmup N] [--threads 1,2] [--size WxH] [--out DIR]\n"
+       "                        [--gl-color rgba32f|srgb8] [--gl-lod implicit|exact]\n"
+       "  scenes:";
+  for (const std::string& n : glass::bench::standard_scene_names()) o << " " << n;
+  o << "\n";
+}
+
+int to_int(const std::string& s, const char* what) {
+  std::size_t used = 0;
+  int v = 0;
+  try {
+    v = std::stoi(s, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != s.size() || v < 0) throw glass::Error(std::string("llvmpipe_compare: ") + what + " '" + s + "' is not a count");
+  return v;
+}
+
+Options parse(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw glass::Error("llvmpipe_compare: " + a + " needs a value");
+      return argv[++i];
+    };
+    if (a == "--scene") o.scenes.push_back(value());
+    else if (a == "--frames") o.frames = std::max(1, to_int(value(), "--frames"));
+    else if (a == "--warmup") o.warmup = to_int(value(), "--warmup");
+    else if (a == "--out") o.out = value();
+    else if (a == "--gl-color") {
+      const std::string v = value();
+      if (v == "rgba32f") o.gl.color = glass::bench::GlColorBuffer::rgba32f;
+      else if (v == "srgb8") o.gl.color = glass::bench::GlColorBuffer::srgb8;
+      else throw glass::Error("llvmpipe_compare: --gl-color '" + v + "' is not rgba32f or srgb8");
+    } else if (a == "--gl-lod") {
+      const std::string v = value();
+      if (v == "implicit") o.gl.lod = glass::bench::GlLod::implicit;
+      else if (v == "exact") o.gl.lod = glass::bench::GlLod::exact;
+      else throw glass::Error("llvmpipe_compare: --gl-lod '" + v + "' is not implicit or exact");
+    }
+    else if (a == "--threads") {
+      o.threads.clear();
+      std::stringstream list(value());
+      for (std::string t; std::getline(list, t, ',');) o.threads.push_back(std::max(1, to_int(t, "--threads")));
+      if (o.threads.empty()) throw glass::Error("llvmpipe_compare: --threads needs a list such as 1,2");
+    } else if (a == "--size") {
+      const std::string v = value();
+      const std::size_t x = v.find('x');
+      if (x == std::string::npos) throw glass::Error("llvmpipe_compare: --size '" + v + "' is not WxH");
+      o.width = to_int(v.substr(0, x), "width"), o.height = to_int(v.substr(x + 1), "height");
+    } else if (a == "--help" || a == "-h") {
+      usage(std::cout);
+      std::exit(0);
+    } else {
+      usage(std::cerr);
+      throw glass::Error("llvmpipe_compare: unknown option '" + a + "'");
+    }
+  }
+  const std::vector<std::string> known = glass::bench::standard_scene_names();
+  for (const std::string& name : o.scenes)
+    if (std::find(known.begin(), known.end(), name) == known.end()) {
+      usage(std::cerr);
+      throw glass::Error("llvmpipe_compare: unknown scene '" + name + "'");
+    }
+  if (o.scenes.empty()) o.scenes = known;
+  return o;
+}
+
+// What a child process hands back, in shared memory: its status, time, renderer and image.
+struct ChildResult {
+  int ok = 0;
+  double ms = 0;
+  char renderer[256] = {};
+  char error[2048] = {};
+  // followed by width · height vec4 texels
+};
+
+struct GlRun {
+  double ms = 0;
+  std::string renderer;
+  glass::Image image;
+};
+
+// llvmpipe with LP_NUM_THREADS = threads, in a child process (see the top of the file).
+GlRun run_llvmpipe(const StandardScene& scene, int threads, const Options& o) {
+  const std::size_t texels = std::size_t(scene.width) * std::size_t(scene.height);
+  const std::size_t bytes = sizeof(ChildResult) + texels * sizeof(glass::vec4);
+  void* memory = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+  if (memory == MAP_FAILED) throw glass::Error("llvmpipe_compare: mmap of " + std::to_string(bytes) + " bytes failed");
+  auto* result = new (memory) ChildResult();
+  auto* pixels = reinterpret_cast<glass::vec4*>(static_cast<char*>(memory) + sizeof(ChildResult));
+  std::cout.flush();
+  const pid_t child = fork();
+  if (child < 0) throw glass::Error("llvmpipe_compare: fork failed");
+  if (child == 0) {
+    try {
+      setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 1);
+      glass::bench::GlRenderer gl(scene.width, scene.height, o.gl);
+      std::snprintf(result->renderer, sizeof result->renderer, "%s, %s", gl.renderer().c_str(), gl.version().c_str());
+      gl.load(scene);
+      result->ms = gl.time_ms_per_frame(o.warmup, o.frames);
+      const glass::Image image = gl.read_image();
+      std::copy(image.pixels.begin(), image.pixels.end(), pixels);
+      result->ok = 1;
+    } catch (const std::exception& e) {
+      std::snprintf(result->error, sizeof result->error, "%s", e.what());
+    }
+    _exit(0);
+  }
+  int status = 0;
+  waitpid(child, &status, 0);
+  GlRun run;
+  const bool ok = result->ok && WIFEXITED(status);
+  const std::string error = result->error;
+  if (ok) {
+    run.ms = result->ms, run.renderer = result->renderer;
+    run.image = glass::Image(scene.width, scene.height);
+    std::copy(pixels, pixels + texels, run.image.pixels.begin());
+  }
+  munmap(memory, bytes);
+  if (!ok)
+    throw glass::Error(error.empty() ? "llvmpipe_compare: the OpenGL child process for " + scene.name + " died"
+                                     : error);
+  return run;
+}
+
+// Median ms per frame of clear + draw, as GlRenderer::time_ms_per_frame.
+double time_glass(const StandardScene& scene, glass::RenderTarget& target, int threads, const Options& o) {
+  glass::DrawOptions options;
+  options.threads = threads;
+  for (int i = 0; i < o.warmup; ++i) glass::bench::draw_standard_scene(scene, target, options);
+  std::vector<double> ms;
+  for (int i = 0; i < o.frames; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    glass::bench::draw_standard_scene(scene, target, options);
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  }
+  return glass::bench::median(ms);
+}
+
+std::string fixed(double v, int decimals) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
+  return buffer;
+}
+
+std::string pad(const std::string& s, std::size_t width) {
+  return s.size() >= width ? s : std::string(width - s.size(), ' ') + s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    const Options o = parse(argc, argv);
+    if (!o.out.empty()) std::filesystem::create_directories(o.out);
+    std::cout << "Glass vs llvmpipe, " << o.width << "x" << o.height << ", " << o.warmup << " warm-up + " << o.frames
+              << " timed frames per scene and thread count;\n"
+                 "ms per frame (median over the timed frames)\n";
+
+    // The header, once the first child has said which renderer it got.
+    bool header_printed = false;
+    const std::size_t name_width = 22;
+    for (const std::string& name : o.scenes) {
+      const StandardScene scene = glass::bench::make_standard_scene(name, o.width, o.height);
+      std::vector<GlRun> gl;
+      // Forked while Glass's thread pool (tiles.cpp) may exist: its workers wait on a condition
+      // variable, holding no lock, and the child calls nothing of Glass's but the scene's data.
+      for (int t : o.threads) gl.push_back(run_llvmpipe(scene, t, o));
+      if (!header_printed) {
+        std::cout << "OpenGL: " << gl[0].renderer << ", colour buffer "
+                  << (o.gl.color == glass::bench::GlColorBuffer::rgba32f ? "RGBA32F" : "SRGB8_ALPHA8")
+                  << ", texture LOD " << (o.gl.lod == glass::bench::GlLod::implicit ? "llvmpipe's (texture())" : "Glass's (textureLod())")
+                  << "\n";
+        if (gl[0].renderer.find("llvmpipe") == std::string::npos)
+          std::cout << "warning: the renderer is not llvmpipe; set GALLIUM_DRIVER=llvmpipe\n";
+        std::string h = "scene" + std::string(name_width - 5, ' ') + pad("triangles", 10);
+        for (int t : o.threads) h += pad("Glass@" + std::to_string(t), 10);
+        for (int t : o.threads) h += pad("llvmp@" + std::to_string(t), 10);
+        for (int t : o.threads) h += pad("ratio@" + std::to_string(t), 9);
+        h += pad("PSNR dB", 9) + pad(">1 lvl", 9) + pad(">8 lvl", 9);
+        std::cout << h << "\n" << std::string(h.size(), '-') << "\n";
+        header_printed = true;
+      }
+
+      glass::RenderTarget target(scene.width, scene.height);
+      std::vector<double> glass_ms;
+      glass::Image glass_image;
+      bool glass_deterministic = true;
+      for (std::size_t k = 0; k < o.threads.size(); ++k) {
+        glass_ms.push_back(time_glass(scene, target, o.threads[k], o));
+        if (k == 0) glass_image = target.image();
+        else glass_deterministic = glass_deterministic && target.image().pixels == glass_image.pixels;
+      }
+      const glass::bench::Agreement a = glass::bench::compare_images(glass_image, gl[0].image);
+
+      std::string row = name + std::string(name_width > name.size() ? name_width - name.size() : 1, ' ') +
+                        pad(std::to_string(scene.triangles()), 10);
+      for (double ms : glass_ms) row += pad(fixed(ms, 2), 10);
+      for (const GlRun& g : gl) row += pad(fixed(g.ms, 2), 10);
+      for (std::size_t k = 0; k < gl.size(); ++k) row += pad(fixed(glass_ms[k] / gl[k].ms, 2), 9);
+      row += pad(std::isinf(a.psnr_db) ? "inf" : fixed(a.psnr_db, 1), 9);
+      row += pad(fixed(100 * a.share_over_1, 2) + "%", 9) + pad(fixed(100 * a.share_over_8, 2) + "%", 9);
+      if (!glass_deterministic) row += "  (Glass's image differs between thread counts!)";
+      std::cout << row << std::endl;
+
+      if (!o.out.empty()) {
+        const std::filesystem::path dir(o.out);
+        glass::save_image(dir / (name + "_glass.png"), glass_image);
+        glass::save_image(dir / (name + "_llvmpipe.png"), gl[0].image);
+        glass::save_image(dir / (name + "_diff.png"), glass::bench::difference_image(glass_image, gl[0].image));
+      }
+    }
+    std::cout << "ratio = Glass ms / llvmpipe ms at the same thread count (below 1: Glass is faster).\n"
+                 "Agreement over 8-bit sRGB RGB of the first thread count's images; >N lvl = share of pixels whose\n"
+                 "largest channel difference exceeds N levels.\n";
+    rusage self{}, children{};
+    getrusage(RUSAGE_SELF, &self);
+    getrusage(RUSAGE_CHILDREN, &children);
+    std::cout << "peak resident memory: Glass (this process, all scenes) " << self.ru_maxrss / 1024
+              << " MiB; the largest llvmpipe child " << children.ru_maxrss / 1024 << " MiB\n";
+    if (!o.out.empty()) std::cout << "images: " << o.out << "/<scene>_{glass,llvmpipe,diff}.png (diff = 4 x |difference|)\n";
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,205 @@
+// Glass's images against Mesa's llvmpipe (benchmarks/gl_renderer.hpp) on three standard scenes
+// (benchmarks/standard_scenes.hpp), at 480x270 to stay fast: the same mesh, camera, texture
+// mip chain, light and formulas, drawn by two independent rasterizers. Skipped where no EGL
+// surfaceless display with llvmpipe can be made (install libegl-mesa0 libgl1-mesa-dri).
+//
+// Tolerances, over 8-bit sRGB RGB (what Glass saves), from measurement (Mesa 22.3.6, LLVM 15,
+// 2026-12-12) with a margin:
+//   SphereFlat            measured: identical (PSNR inf, 0 pixels off by > 1). Both snap vertices to
+//                         8 sub-pixel bits and sample at pixel centres; only an edge through a pixel
+//                         centre exactly could go to a different triangle (GL leaves the tie rule
+//                         to the implementation), so allow 0.1% of pixels off by > 1.
+//   SpherePhongTrilinear  measured: PSNR 59.3 dB, 0.85% of pixels off by > 1, none by > 8, at most 6.
+//                         llvmpipe chooses its own level of detail (texture()): λ from differences over
+//                         the 2x2 quad and a piecewise-linear log2 (up to 0.086 low), so its blend between
+//                         two mip levels differs from Glass's, most on the one-texel grid lines (bands
+//                         of the same λ fraction show in the difference image). Required: PSNR >= 50 dB,
+//                         <= 3% off by > 1, <= 0.1% off by > 8.
+//   ... with Glass's λ    (GlLod::exact: the shader computes Glass's λ and calls textureLod) measured:
+//                         PSNR 70.2 dB, 0.014% off by > 1 (18 pixels), none by > 8: the rest is float
+//                         rounding (pow, inversesqrt, fused multiply-adds). Required: PSNR >= 65 dB,
+//                         <= 0.1% off by > 1, none by > 8; a λ only 0.1 off (lod_bias) fails it
+//                         (50.8 dB, 10% off by > 1).
+//   QuadPhong             measured: PSNR 98 dB, 0 pixels off by > 1 (float rounding only).
+//                         Required: PSNR >= 80 dB, <= 0.01% off by > 1, none off by > 8.
+// Each tolerance must reject a wrong image, and does (measured): the flat colour 3% brighter
+// (PSNR 44.6, 32% of pixels off by > 1); the sphere's light moved by 0.5 (39.6 dB, 24%, 3.4% by > 8)
+// or its texture one mip level blurrier (32.6 dB, 28%, 16% by > 8); the quad's light moved by 0.05
+// (42.6 dB, 56% off by > 1).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "01_hello_texture/hello_texture.hpp"
+#include "gl_renderer.hpp"
+#include "standard_scenes.hpp"
+
+namespace {
+
+using glass::bench::Agreement;
+using glass::bench::StandardScene;
+
+constexpr int kWidth = 480, kHeight = 270;
+
+struct Tolerance {
+  double min_psnr_db = 0;
+  double max_share_over_1 = 1;
+  double max_share_over_8 = 1;
+};
+
+bool agrees(const Agreement& a, const Tolerance& t) {
+  return a.psnr_db >= t.min_psnr_db && a.share_over_1 <= t.max_share_over_1 && a.share_over_8 <= t.max_share_over_8;
+}
+
+std::string describe(const Agreement& a) {
+  return "PSNR " + std::to_string(a.psnr_db) + " dB, " + std::to_string(100 * a.share_over_1) + "% off by > 1, " +
+         std::to_string(100 * a.share_over_8) + "% off by > 8, largest difference " + std::to_string(a.max_difference);
+}
+
+constexpr Tolerance kFlat{.min_psnr_db = 0, .max_share_over_1 = 0.001, .max_share_over_8 = 0.001};
+constexpr Tolerance kPhongTrilinear{.min_psnr_db = 50, .max_share_over_1 = 0.03, .max_share_over_8 = 0.001};
+constexpr Tolerance kPhongTrilinearSameLod{.min_psnr_db = 65, .max_share_over_1 = 0.001, .max_share_over_8 = 0};
+constexpr Tolerance kPhongQuad{.min_psnr_db = 80, .max_share_over_1 = 0.0001, .max_share_over_8 = 0};
+
+class LlvmpipeAgreement : public testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    setenv("LP_NUM_THREADS", "1", 0);  // tests run in parallel processes: one thread each, unless told otherwise
+    try {
+      gl_ = new glass::bench::GlRenderer(kWidth, kHeight);
+      if (!gl_->is_llvmpipe()) skip_reason_ = "the OpenGL renderer is " + gl_->renderer() + ", not llvmpipe";
+    } catch (const std::exception& e) {
+      skip_reason_ = std::string("no llvmpipe: ") + e.what();
+    }
+  }
+  // The renderer is kept to the process's end, never destroyed: eglTerminate unloads Mesa's
+  // driver, which leaves 112 bytes behind that LeakSanitizer (the asan preset) reports and, the
+  // library being unloaded, cannot name for a suppression.
+  void SetUp() override {
+    if (!skip_reason_.empty()) GTEST_SKIP() << skip_reason_;
+  }
+
+  static glass::Image glass_image(const StandardScene& scene) {
+    glass::RenderTarget target(scene.width, scene.height);
+    glass::bench::draw_standard_scene(scene, target);
+    return target.image();
+  }
+  static glass::Image gl_image(const StandardScene& scene,
+                               glass::bench::GlLod lod = glass::bench::GlLod::implicit) {
+    gl_->load(scene, lod);
+    gl_->draw_frame();
+    gl_->finish();
+    return gl_->read_image();
+  }
+  // Saves both images and their difference when a comparison fails, for a look.
+  static void save_on_failure(const std::string& name, const glass::Image& a, const glass::Image& b) {
+    if (!testing::Test::HasFailure()) return;
+    const std::string dir = GLASS_TEST_OUTPUT_DIR;
+    std::filesystem::create_directories(dir);
+    glass::save_image(dir + "/llvmpipe_agreement_" + name + "_glass.png", a);
+    glass::save_image(dir + "/llvmpipe_agreement_" + name + "_llvmpipe.png", b);
+    glass::save_image(dir + "/llvmpipe_agreement_" + name + "_diff.png", glass::bench::difference_image(a, b));
+  }
+
+  static glass::bench::GlRenderer* gl_;
+  static std::string skip_reason_;
+};
+glass::bench::GlRenderer* LlvmpipeAgreement::gl_ = nullptr;
+std::string LlvmpipeAgreement::skip_reason_;
+
+TEST_F(LlvmpipeAgreement, FlatSphereMatchesPixelForPixel) {
+  StandardScene scene = glass::bench::make_standard_scene("SphereFlat", kWidth, kHeight);
+  const glass::Image expected = gl_image(scene), actual = glass_image(scene);
+  const Agreement a = glass::bench::compare_images(actual, expected);
+  RecordProperty("agreement", describe(a));
+  EXPECT_TRUE(agrees(a, kFlat)) << describe(a);
+  save_on_failure("SphereFlat", actual, expected);
+
+  // Able to fail: the colour 3% brighter (a few levels) is rejected.
+  scene.material.diffuse *= 1.03f;
+  const Agreement wrong = glass::bench::compare_images(glass_image(scene), expected);
+  RecordProperty("wrong_agreement", describe(wrong));
+  EXPECT_FALSE(agrees(wrong, kFlat)) << describe(wrong);
+}
+
+TEST_F(LlvmpipeAgreement, PhongTrilinearSphereAgrees) {
+  StandardScene scene = glass::bench::make_standard_scene("SpherePhongTrilinear", kWidth, kHeight);
+  const glass::Image expected = gl_image(scene), actual = glass_image(scene);
+  const Agreement a = glass::bench::compare_images(actual, expected);
+  RecordProperty("agreement", describe(a));
+  EXPECT_TRUE(agrees(a, kPhongTrilinear)) << describe(a);
+  save_on_failure("SpherePhongTrilinear", actual, expected);
+
+  // Able to fail: the light moved by 0.5 (of its 5.8 from the centre), and, separately, the
+  // texture read one mip level blurrier (lod_bias 1), as a wrong level of detail would.
+  StandardScene moved = scene;
+  moved.lights.points[0].position.x += 0.5f;
+  const Agreement wrong_light = glass::bench::compare_images(glass_image(moved), expected);
+  RecordProperty("wrong_light_agreement", describe(wrong_light));
+  EXPECT_FALSE(agrees(wrong_light, kPhongTrilinear)) << describe(wrong_light);
+  scene.sampler.lod_bias = 1.0f;
+  const Agreement wrong_lod = glass::bench::compare_images(glass_image(scene), expected);
+  RecordProperty("wrong_lod_agreement", describe(wrong_lod));
+  EXPECT_FALSE(agrees(wrong_lod, kPhongTrilinear)) << describe(wrong_lod);
+}
+
+// With Glass's level of detail passed to llvmpipe (textureLod, GlLod::exact), what is left of
+// the difference is float rounding: the test then sees a λ a tenth of a level off.
+TEST_F(LlvmpipeAgreement, PhongTrilinearSphereWithGlassLodAgreesClosely) {
+  StandardScene scene = glass::bench::make_standard_scene("SpherePhongTrilinear", kWidth, kHeight);
+  const glass::Image expected = gl_image(scene, glass::bench::GlLod::exact), actual = glass_image(scene);
+  const Agreement a = glass::bench::compare_images(actual, expected);
+  RecordProperty("agreement", describe(a));
+  EXPECT_TRUE(agrees(a, kPhongTrilinearSameLod)) << describe(a);
+  save_on_failure("SpherePhongTrilinearSameLod", actual, expected);
+
+  scene.sampler.lod_bias = 0.1f;
+  const Agreement wrong_lod = glass::bench::compare_images(glass_image(scene), expected);
+  RecordProperty("wrong_lod_agreement", describe(wrong_lod));
+  EXPECT_FALSE(agrees(wrong_lod, kPhongTrilinearSameLod)) << describe(wrong_lod);
+}
+
+TEST_F(LlvmpipeAgreement, PhongQuadAgrees) {
+  StandardScene scene = glass::bench::make_standard_scene("QuadPhong", kWidth, kHeight);
+  const glass::Image expected = gl_image(scene), actual = glass_image(scene);
+  const Agreement a = glass::bench::compare_images(actual, expected);
+  RecordProperty("agreement", describe(a));
+  EXPECT_TRUE(agrees(a, kPhongQuad)) << describe(a);
+  save_on_failure("QuadPhong", actual, expected);
+
+  // Able to fail: the light moved a little (0.05 of the quad's half width).
+  scene.lights.points[0].position.x += 0.05f;
+  const Agreement wrong = glass::bench::compare_images(glass_image(scene), expected);
+  RecordProperty("wrong_agreement", describe(wrong));
+  EXPECT_FALSE(agrees(wrong, kPhongQuad)) << describe(wrong);
+}
+
+// The comparison itself: identical images agree exactly, and a one-level change shows.
+TEST(LlvmpipeAgreementMeasure, CountsLevels) {
+  const float level_100 = glass::srgb_to_linear(100.0f / 255), level_110 = glass::srgb_to_linear(110.0f / 255);
+  glass::Image a(4, 1, glass::vec4(level_100, level_100, level_100, 1)), b = a;
+  const Agreement same = glass::bench::compare_images(a, b);
+  EXPECT_TRUE(std::isinf(same.psnr_db));
+  EXPECT_EQ(same.share_over_1, 0.0);
+  b.pixels[1].g = level_110;  // 10 levels brighter in one channel of one pixel
+  const Agreement differ = glass::bench::compare_images(a, b);
+  EXPECT_EQ(differ.max_difference, 10);
+  EXPECT_EQ(differ.share_over_1, 0.25);
+  EXPECT_EQ(differ.share_over_8, 0.25);
+  EXPECT_NEAR(differ.psnr_db, 10 * std::log10(255.0 * 255.0 / (100.0 / 12)), 1e-9);
+}
+
+// The benchmark's cube is lesson 1's: the same image as hello_texture::draw_scene, bit for bit
+// (so what the comparison measures is the example a student runs).
+TEST(StandardScenes, HelloTextureCubeIsLessonOne) {
+  const StandardScene scene = glass::bench::make_standard_scene("HelloTextureCube", kWidth, kHeight);
+  glass::RenderTarget target(kWidth, kHeight);
+  glass::bench::draw_standard_scene(scene, target);
+  const glass::RenderTarget lesson = hello_texture::render(scene.base_color, kWidth, kHeight);
+  EXPECT_TRUE(target.image().pixels == lesson.image().pixels);
+}
+
+}  // namespace
