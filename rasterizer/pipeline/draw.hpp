@@ -25,6 +25,18 @@
 #include "trace_record.hpp"
 #include "vertex_stage.hpp"
 
+// The per-fragment path (process_fragment and the rasterizer's call into it) inlined into
+// the rasterizer's pixel loop in optimised builds: the edge values and the shader's colour then
+// stay in registers instead of being stored in pieces and reloaded whole (a store-forwarding
+// stall per fragment, most of the time of a flat-shaded fragment). Inlining changes no
+// arithmetic (-ffp-contract=off). Unoptimised builds keep the calls, so a debugger sees
+// process_fragment as its own frame (the gdb recipe's glass-fragment).
+#if defined(__OPTIMIZE__) && defined(__GNUC__)
+#define GLASS_INLINE_FRAGMENT __attribute__((always_inline))
+#else
+#define GLASS_INLINE_FRAGMENT
+#endif
+
 namespace glass {
 
 // The viewport (where NDC lands) and the pixels a draw may write (viewport ∩ scissor ∩ target).
@@ -48,7 +60,7 @@ inline Rect draw_pixels(const RenderTarget& target, const Rect& viewport, const 
 // GL's late-test result (a Glass shader cannot write depth). `trace` is null except for
 // the traced pixel (trace.hpp), whose fragment is recorded step by step.
 template <class Shader>
-void process_fragment(RenderTarget& target, const Shader& shader, const Triangle<varying_count<varyings_of<Shader>>>& t,
+GLASS_INLINE_FRAGMENT inline void process_fragment(RenderTarget& target, const Shader& shader, const Triangle<varying_count<varyings_of<Shader>>>& t,
                       int x, int y, const EdgeValues& e, const DrawOptions& options, bool depth_test,
                       std::uint32_t primitive_id, DrawStats& stats, FragmentTrace* trace) {
   ++stats.fragments_generated;
@@ -128,7 +140,7 @@ void rasterize_and_shade(RenderTarget& target, const Shader& shader, const SetUp
                          const Rect& rect, const DrawOptions& options, bool depth_test,
                          const std::vector<VertexOut<V>>& shaded, std::span<const std::uint32_t> indices,
                          DrawStats& stats) {
-  rasterize(s.triangle, rect, options.rasterizer, [&](int x, int y, const EdgeValues& e) {
+  rasterize(s.triangle, rect, options.rasterizer, [&](int x, int y, const EdgeValues& e) GLASS_INLINE_FRAGMENT {
     FragmentTrace* trace = nullptr;
     if (options.trace && x == options.trace->pixel.x && y == options.trace->pixel.y) [[unlikely]] {
       auto corners = assemble_triangle(shaded, indices, s.primitive);
