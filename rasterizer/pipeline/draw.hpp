@@ -86,7 +86,11 @@ GLASS_INLINE_FRAGMENT inline void process_fragment(RenderTarget& target, const S
     ++stats.fragments_discarded;
     return;
   }
-  target.color(x, y) = *color;
+  // Component by component: the colour was just stored in pieces (an optional<vec4> on the
+  // stack), and one 16-byte reload of it would wait for those stores (a store-forwarding stall
+  // that perf showed as most of a flat-shaded fragment's time).
+  vec4& out = target.color(x, y);
+  out.r = color->r, out.g = color->g, out.b = color->b, out.a = color->a;
   if (depth_test && options.depth_write) target.depth(x, y) = depth;
   if (trace) [[unlikely]]
     trace->written = true;

@@ -43,7 +43,7 @@ struct DrawOptions {
   // every core; 1 = the single-threaded mode, the whole draw on the calling thread, triangle
   // by triangle, for stepping through in a debugger. The image is the same for every count.
   int threads = 0;
-  int tile_size = 64;  // pixels a side of the screen tiles triangles are binned into (threads != 1)
+  int tile_size = 128;  // pixels a side of the screen tiles triangles are binned into (threads != 1)
   Rasterizer rasterizer = Rasterizer::halfspace;
   PixelTrace* trace = nullptr;  // record every fragment at trace->pixel into it (trace.hpp)
   const char* label = "";       // what the trace calls this draw

@@ -69,7 +69,7 @@ struct SetUpTriangle {
 // row by row; the last row and column may be smaller.
 struct TileGrid {
   Rect pixels;
-  int size = 64;
+  int size = 128;
   int columns = 0, rows = 0;
 
   TileGrid(const Rect& p, int tile_size)
@@ -119,18 +119,21 @@ DrawStats draw_tiled(std::size_t triangle_count, const TileGrid& grid, int threa
       chunk.triangles.clear();
       for (auto& bin : chunk.bins) bin.clear();
       const std::size_t begin = batch + c * kChunkTriangles, end = std::min(batch_end, begin + kChunkTriangles);
+      DrawStats stats;  // counted here and added once: neighbouring chunks' stats share cache lines
       for (std::size_t i = begin; i < end; ++i)
-        set_up(i, chunk.stats, [&](const Triangle<N>& t, int fan, bool clipped) {
+        set_up(i, stats, [&](const Triangle<N>& t, int fan, bool clipped) {
           const auto index = std::uint32_t(chunk.triangles.size());
           chunk.triangles.push_back({t, std::uint32_t(i), fan, clipped});
           grid.for_each_overlapped(t.bounds, [&](std::size_t tile) { chunk.bins[tile].push_back(index); });
         });
+      chunk.stats += stats;
     });
     parallel_for(grid.count(), threads, [&](std::size_t tile) {  // rasterize and shade, tile by tile
       const Rect rect = grid.tile(tile);
+      DrawStats stats;  // as above: per fragment into a neighbour's cache line would be false sharing
       for (std::size_t c = 0; c < used_chunks; ++c)
-        for (const std::uint32_t index : chunks[c].bins[tile])
-          rasterize(chunks[c].triangles[index], rect, tile_stats[tile]);
+        for (const std::uint32_t index : chunks[c].bins[tile]) rasterize(chunks[c].triangles[index], rect, stats);
+      tile_stats[tile] += stats;
     });
   }
   DrawStats stats;
