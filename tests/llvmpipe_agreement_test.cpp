@@ -104,6 +104,23 @@ class LlvmpipeAgreement : public testing::Test {
     glass::save_image(dir + "/llvmpipe_agreement_" + name + "_diff.png", glass::bench::difference_image(a, b));
   }
 
+  // Glass's image of `scene` agrees with llvmpipe's `expected` within `t` (both saved if not).
+  void expect_agrees(const std::string& name, const StandardScene& scene, const glass::Image& expected,
+                     const Tolerance& t) {
+    const glass::Image actual = glass_image(scene);
+    const Agreement a = glass::bench::compare_images(actual, expected);
+    RecordProperty("agreement", describe(a));
+    EXPECT_TRUE(agrees(a, t)) << describe(a);
+    save_on_failure(name, actual, expected);
+  }
+  // ... and a deliberately wrong Glass image does not: the tolerance is able to fail.
+  void expect_rejected(const std::string& what, const StandardScene& wrong, const glass::Image& expected,
+                       const Tolerance& t) {
+    const Agreement a = glass::bench::compare_images(glass_image(wrong), expected);
+    RecordProperty(what + "_agreement", describe(a));
+    EXPECT_FALSE(agrees(a, t)) << what << ": " << describe(a);
+  }
+
   static glass::bench::GlRenderer* gl_;
   static std::string skip_reason_;
 };
@@ -112,69 +129,41 @@ std::string LlvmpipeAgreement::skip_reason_;
 
 TEST_F(LlvmpipeAgreement, FlatSphereMatchesPixelForPixel) {
   StandardScene scene = glass::bench::make_standard_scene("SphereFlat", kWidth, kHeight);
-  const glass::Image expected = gl_image(scene), actual = glass_image(scene);
-  const Agreement a = glass::bench::compare_images(actual, expected);
-  RecordProperty("agreement", describe(a));
-  EXPECT_TRUE(agrees(a, kFlat)) << describe(a);
-  save_on_failure("SphereFlat", actual, expected);
-
-  // Able to fail: the colour 3% brighter (a few levels) is rejected.
-  scene.material.diffuse *= 1.03f;
-  const Agreement wrong = glass::bench::compare_images(glass_image(scene), expected);
-  RecordProperty("wrong_agreement", describe(wrong));
-  EXPECT_FALSE(agrees(wrong, kFlat)) << describe(wrong);
+  const glass::Image expected = gl_image(scene);
+  expect_agrees("SphereFlat", scene, expected, kFlat);
+  scene.material.diffuse *= 1.03f;  // the colour 3% brighter (a few levels)
+  expect_rejected("brighter", scene, expected, kFlat);
 }
 
 TEST_F(LlvmpipeAgreement, PhongTrilinearSphereAgrees) {
   StandardScene scene = glass::bench::make_standard_scene("SpherePhongTrilinear", kWidth, kHeight);
-  const glass::Image expected = gl_image(scene), actual = glass_image(scene);
-  const Agreement a = glass::bench::compare_images(actual, expected);
-  RecordProperty("agreement", describe(a));
-  EXPECT_TRUE(agrees(a, kPhongTrilinear)) << describe(a);
-  save_on_failure("SpherePhongTrilinear", actual, expected);
-
-  // Able to fail: the light moved by 0.5 (of its 5.8 from the centre), and, separately, the
-  // texture read one mip level blurrier (lod_bias 1), as a wrong level of detail would.
+  const glass::Image expected = gl_image(scene);
+  expect_agrees("SpherePhongTrilinear", scene, expected, kPhongTrilinear);
+  // The light moved by 0.5 (of its 5.8 from the centre), and, separately, the texture read one
+  // mip level blurrier (lod_bias 1), as a wrong level of detail would.
   StandardScene moved = scene;
   moved.lights.points[0].position.x += 0.5f;
-  const Agreement wrong_light = glass::bench::compare_images(glass_image(moved), expected);
-  RecordProperty("wrong_light_agreement", describe(wrong_light));
-  EXPECT_FALSE(agrees(wrong_light, kPhongTrilinear)) << describe(wrong_light);
+  expect_rejected("wrong_light", moved, expected, kPhongTrilinear);
   scene.sampler.lod_bias = 1.0f;
-  const Agreement wrong_lod = glass::bench::compare_images(glass_image(scene), expected);
-  RecordProperty("wrong_lod_agreement", describe(wrong_lod));
-  EXPECT_FALSE(agrees(wrong_lod, kPhongTrilinear)) << describe(wrong_lod);
+  expect_rejected("wrong_lod", scene, expected, kPhongTrilinear);
 }
 
 // With Glass's level of detail passed to llvmpipe (textureLod, GlLod::exact), what is left of
 // the difference is float rounding: the test then sees a λ a tenth of a level off.
 TEST_F(LlvmpipeAgreement, PhongTrilinearSphereWithGlassLodAgreesClosely) {
   StandardScene scene = glass::bench::make_standard_scene("SpherePhongTrilinear", kWidth, kHeight);
-  const glass::Image expected = gl_image(scene, glass::bench::GlLod::exact), actual = glass_image(scene);
-  const Agreement a = glass::bench::compare_images(actual, expected);
-  RecordProperty("agreement", describe(a));
-  EXPECT_TRUE(agrees(a, kPhongTrilinearSameLod)) << describe(a);
-  save_on_failure("SpherePhongTrilinearSameLod", actual, expected);
-
+  const glass::Image expected = gl_image(scene, glass::bench::GlLod::exact);
+  expect_agrees("SpherePhongTrilinearSameLod", scene, expected, kPhongTrilinearSameLod);
   scene.sampler.lod_bias = 0.1f;
-  const Agreement wrong_lod = glass::bench::compare_images(glass_image(scene), expected);
-  RecordProperty("wrong_lod_agreement", describe(wrong_lod));
-  EXPECT_FALSE(agrees(wrong_lod, kPhongTrilinearSameLod)) << describe(wrong_lod);
+  expect_rejected("wrong_lod", scene, expected, kPhongTrilinearSameLod);
 }
 
 TEST_F(LlvmpipeAgreement, PhongQuadAgrees) {
   StandardScene scene = glass::bench::make_standard_scene("QuadPhong", kWidth, kHeight);
-  const glass::Image expected = gl_image(scene), actual = glass_image(scene);
-  const Agreement a = glass::bench::compare_images(actual, expected);
-  RecordProperty("agreement", describe(a));
-  EXPECT_TRUE(agrees(a, kPhongQuad)) << describe(a);
-  save_on_failure("QuadPhong", actual, expected);
-
-  // Able to fail: the light moved a little (0.05 of the quad's half width).
-  scene.lights.points[0].position.x += 0.05f;
-  const Agreement wrong = glass::bench::compare_images(glass_image(scene), expected);
-  RecordProperty("wrong_agreement", describe(wrong));
-  EXPECT_FALSE(agrees(wrong, kPhongQuad)) << describe(wrong);
+  const glass::Image expected = gl_image(scene);
+  expect_agrees("QuadPhong", scene, expected, kPhongQuad);
+  scene.lights.points[0].position.x += 0.05f;  // the light moved a little (0.05 of the quad's half width)
+  expect_rejected("wrong_light", scene, expected, kPhongQuad);
 }
 
 // The comparison itself: identical images agree exactly, and a one-level change shows.
