@@ -67,6 +67,15 @@ constexpr Tolerance kPhongQuad{.min_psnr_db = 80, .max_share_over_1 = 0.0001, .m
 class LlvmpipeAgreement : public testing::Test {
  protected:
   static void SetUpTestSuite() {
+#if defined(__SANITIZE_ADDRESS__)
+    // LLVM's JIT (llvmpipe compiles its shaders at run time) registers the new code's unwind
+    // tables while holding the unwinder's lock and allocates there; ASan's slow unwinder, which
+    // scripts/asan.sh turns on for full leak stacks (fast_unwind_on_malloc=0), takes the same lock
+    // inside malloc: the process deadlocks (seen with gdb). Glass's side of this test runs under
+    // the sanitizers in every other test; the comparison itself runs in the Release suite.
+    skip_reason_ = "not under AddressSanitizer: llvmpipe's JIT deadlocks with ASan's slow unwinder";
+    return;
+#endif
     setenv("LP_NUM_THREADS", "1", 0);  // tests run in parallel processes: one thread each, unless told otherwise
     try {
       gl_ = new glass::bench::GlRenderer(kWidth, kHeight);

@@ -60,9 +60,10 @@ inline Rect draw_pixels(const RenderTarget& target, const Rect& viewport, const 
 // GL's late-test result (a Glass shader cannot write depth). `trace` is null except for
 // the traced pixel (trace.hpp), whose fragment is recorded step by step.
 template <class Shader>
-GLASS_INLINE_FRAGMENT inline void process_fragment(RenderTarget& target, const Shader& shader, const Triangle<varying_count<varyings_of<Shader>>>& t,
-                      int x, int y, const EdgeValues& e, const DrawOptions& options, bool depth_test,
-                      std::uint32_t primitive_id, DrawStats& stats, FragmentTrace* trace) {
+GLASS_INLINE_FRAGMENT inline void process_fragment(RenderTarget& target, const Shader& shader,
+                                                  const Triangle<varying_count<varyings_of<Shader>>>& t, int x, int y,
+                                                  const EdgeValues& e, const DrawOptions& options, bool depth_test,
+                                                  std::uint32_t primitive_id, DrawStats& stats, FragmentTrace* trace) {
   ++stats.fragments_generated;
   const vec3 lambda = screen_barycentrics(t, e);
   const float depth = interpolate_depth(t, lambda);
