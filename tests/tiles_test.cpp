@@ -152,6 +152,8 @@ const Case kCases[] = {
     {"no depth test: submission order alone", {.depth_test = false}},
     {"viewport and scissor off the origin",
      {.viewport = glass::Rect{-17, 9, 150, 131}, .scissor = glass::Rect{5, 3, 141, 100}}},
+    // No pixel to write (found by fuzz/: the tile grid of an empty rectangle had a negative size).
+    {"a scissor outside the target", {.scissor = glass::Rect{500, 500, 600, 600}}},
 };
 
 // (threads, tile size) pairs: for the first case every thread count from 2 to 16 and tile
@@ -175,10 +177,14 @@ TEST(Tiles, EveryThreadCountAndTileSizeGivesTheSameImage) {
   for (const Case& c : kCases) {
     SCOPED_TRACE(std::string(c.name) + ", seed " + std::to_string(seed));
     const Result reference = draw(scene, c.options, 1, 64);
-    EXPECT_GT(reference.stats.fragments_discarded, 0u);
     EXPECT_GT(reference.stats.triangles_clipped, 0u);
-    EXPECT_GT(reference.stats.fragments_shaded, reference.stats.fragments_discarded);
-    EXPECT_NE(reference.trace.find("fragment 3"), std::string::npos) << "the traced pixel has several fragments";
+    if (c.options.scissor && c.options.scissor->x0 >= kWidth) {
+      EXPECT_EQ(reference.stats.fragments_generated, 0u);
+    } else {
+      EXPECT_GT(reference.stats.fragments_discarded, 0u);
+      EXPECT_GT(reference.stats.fragments_shaded, reference.stats.fragments_discarded);
+      EXPECT_NE(reference.trace.find("fragment 3"), std::string::npos) << "the traced pixel has several fragments";
+    }
     for (const auto& [threads, tile] : configurations(&c == &kCases[0])) {
       SCOPED_TRACE("threads " + std::to_string(threads) + ", tile " + std::to_string(tile));
       expect_identical(reference, draw(scene, c.options, threads, tile));

@@ -72,9 +72,10 @@ struct TileGrid {
   int size = 128;
   int columns = 0, rows = 0;
 
+  // No tiles when `p` is empty (a scissor outside the viewport: x1 < x0 is possible).
   TileGrid(const Rect& p, int tile_size)
-      : pixels(p), size(tile_size), columns((p.width() + tile_size - 1) / tile_size),
-        rows((p.height() + tile_size - 1) / tile_size) {}
+      : pixels(p), size(tile_size), columns(p.empty() ? 0 : (p.width() + tile_size - 1) / tile_size),
+        rows(p.empty() ? 0 : (p.height() + tile_size - 1) / tile_size) {}
   std::size_t count() const { return std::size_t(columns) * std::size_t(rows); }
   Rect tile(std::size_t index) const {
     const int tx = int(index % std::size_t(columns)), ty = int(index / std::size_t(columns));
