@@ -1,5 +1,6 @@
 // rasterizer/geometry/obj: OBJ/MTL loading through tinyobjloader, with the checks it lacks.
 // The OBJ and MTL files are small and hand-written, written by each test into test_output/obj/.
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <numbers>
@@ -244,6 +245,22 @@ TEST(ObjErrors, MalformedLinesNameFileAndLine) {
        }) {
     const fs::path p = write(name, text);
     EXPECT_NE(error_of(p).find(p.string() + ":4:"), std::string::npos) << name << ": " << error_of(p);
+  }
+}
+
+// tinyobjloader parses numbers itself: a mantissa of 400 digits overflows its double before the
+// exponent brings it back, so "1000…0e-400" (exactly 1) becomes infinity there, and a normal
+// (inf, 0, 0) normalised NaN (found by the obj fuzzer in CI). Such values are refused at their line.
+TEST(ObjErrors, NumbersTinyobjloaderReadsAsInfinityAreRefusedAtTheirLine) {
+  const std::string tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\n", one = "1" + std::string(400, '0') + "e-400";
+  for (const auto& [name, text, what] : std::vector<std::array<std::string, 3>>{
+           {"long_normal.obj", tri + "vn " + one + " 0 0\nf 1//1 2//1 3//1\n", "normal (inf, 0, 0)"},
+           {"long_position.obj", tri + "v 0 " + one + " 0\nf 1 2 3\n", "position (0, inf, 0)"},
+           {"long_uv.obj", tri + "vt 0 " + one + "\nf 1/1 2/1 3/1\n", "texture coordinate (0, inf)"},
+       }) {
+    const fs::path p = write(name, text);
+    EXPECT_NE(error_of(p).find(p.string() + ":4: tinyobjloader reads " + what + ": not finite"), std::string::npos)
+        << name << ": " << error_of(p);
   }
 }
 

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <charconv>
+#include <cstdio>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -212,6 +213,53 @@ std::vector<vec3> angle_weighted_normals(const tinyobj::attrib_t& a, const std::
   return out;
 }
 
+// The line of the index-th (from 0) `key` statement ("v", "vt", "vn"), read again: only for an
+// error message, so the scan need not keep a line number per element.
+int line_of(const Path& path, std::string_view key, std::size_t index) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  int line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    const std::vector<std::string_view> t = split(line);
+    if (!t.empty() && t[0] == key && index-- == 0) return line_no;
+  }
+  return 0;
+}
+
+// tinyobjloader parses numbers its own way: "1" with 400 zeros then "e-400" is 1 to the scan
+// (std::from_chars) but infinity to it (its mantissa overflows a double first). So the values
+// it stored are checked as well: finite everywhere, and normals not of zero length.
+void check_parsed_values(const tinyobj::attrib_t& a, const Path& path) {
+  const auto fail = [&](std::string_view key, std::size_t index, const std::string& what) {
+    const int line = line_of(path, key, index);
+    throw Error(path.string() + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": tinyobjloader reads " +
+                what + " (a number with too many digits?)");
+  };
+  const auto check = [&](const std::vector<tinyobj::real_t>& values, std::size_t arity, std::string_view key,
+                         const char* name, bool is_normal) {
+    for (std::size_t i = 0; i + arity <= values.size(); i += arity) {
+      bool finite = true;
+      double length2 = 0;
+      std::string text = "(";
+      for (std::size_t k = 0; k < arity; ++k) {
+        const double x = values[i + k];
+        finite &= std::isfinite(x);
+        length2 += x * x;
+        char number[32];
+        std::snprintf(number, sizeof number, "%s%.9g", k ? ", " : "", x);
+        text += number;
+      }
+      text += ")";
+      if (!finite) fail(key, i / arity, std::string(name) + " " + text + ": not finite");
+      if (is_normal && !(length2 > 0)) fail(key, i / arity, std::string(name) + " " + text + ": zero length");
+    }
+  };
+  check(a.vertices, 3, "v", "position", false);
+  check(a.texcoords, 2, "vt", "texture coordinate", false);
+  check(a.normals, 3, "vn", "normal", true);
+}
+
 void add_warnings(std::vector<std::string>& out, const std::string& text, const Path& path) {
   std::istringstream in(text);
   std::string line;
@@ -243,6 +291,8 @@ ObjModel load_obj(const std::filesystem::path& path) {
                 std::to_string(a.texcoords.size() / 2) + " uvs, " + std::to_string(a.normals.size() / 3) +
                 " normals where the file has " + std::to_string(scan.positions) + ", " + std::to_string(scan.uvs) +
                 ", " + std::to_string(scan.normals));
+
+  check_parsed_values(a, path);
 
   for (const tinyobj::material_t& m : reader.GetMaterials()) {
     const auto dir = scan.material_dir.find(m.name);
