@@ -100,3 +100,41 @@ TEST(NormalMatrix, WithTheModelMatrixForNormalsTheColourIsWrong) {
 }
 
 }  // namespace
+
+namespace {
+
+// Window depth z/w of a point on the view axis at distance d in front of the camera.
+float depth_at(const glass::Camera& c, float d) {
+  const glass::vec4 p = c.projection(1.0f) * glass::vec4(0, 0, -d, 1);
+  return p.z / p.w;
+}
+
+TEST(Camera, ReversedDepthPutsTheNearPlaneAtOneAndTheFarPlaneAtZero) {
+  for (const bool ortho : {false, true}) {
+    SCOPED_TRACE(ortho ? "orthographic" : "perspective");
+    glass::Camera standard{.orthographic = ortho, .near = 0.5f, .far = 50.0f}, reversed = standard;
+    reversed.reversed_depth = true;
+    EXPECT_NEAR(depth_at(standard, 0.5f), 0.0f, 1e-6f);
+    EXPECT_NEAR(depth_at(standard, 50.0f), 1.0f, 1e-6f);
+    EXPECT_NEAR(depth_at(reversed, 0.5f), 1.0f, 1e-6f);
+    EXPECT_NEAR(depth_at(reversed, 50.0f), 0.0f, 1e-6f);
+    // In between, reversed is one minus standard (up to float rounding), and x, y are the same.
+    EXPECT_NEAR(depth_at(reversed, 7.0f), 1.0f - depth_at(standard, 7.0f), 1e-5f);
+    const glass::vec4 a = standard.projection(1.5f) * glass::vec4(1, 2, -7, 1),
+                      b = reversed.projection(1.5f) * glass::vec4(1, 2, -7, 1);
+    EXPECT_EQ(a.x, b.x);
+    EXPECT_EQ(a.y, b.y);
+    EXPECT_EQ(a.w, b.w);
+  }
+}
+
+// The reason for it: two surfaces 1 cm apart at 400 units, near 0.01, get the same float depth
+// under the standard mapping and different depths under the reversed one.
+TEST(Camera, ReversedDepthSeparatesDistantSurfacesThatStandardDepthMerges) {
+  glass::Camera standard{.near = 0.01f, .far = 1000.0f}, reversed = standard;
+  reversed.reversed_depth = true;
+  EXPECT_EQ(depth_at(standard, 400.0f), depth_at(standard, 400.01f));
+  EXPECT_GT(depth_at(reversed, 400.0f), depth_at(reversed, 400.01f));
+}
+
+}  // namespace

@@ -74,6 +74,53 @@ TEST(Setup, SnapsToTheNearestSubpixel) {
   }
 }
 
+// DrawOptions::subpixel_bits: b fractional bits snap to multiples of 256 / 2^b in 1/256 units,
+// to the nearest one (ties to even, as nearbyint rounds); 8 is the default snap exactly.
+TEST(Setup, FewerSubpixelBitsSnapToACoarserGrid) {
+  EXPECT_EQ(glass::snap_to_subpixels(10.3, 0), 10 * kScale);
+  EXPECT_EQ(glass::snap_to_subpixels(10.6, 0), 11 * kScale);
+  EXPECT_EQ(glass::snap_to_subpixels(-10.6, 0), -11 * kScale);
+  EXPECT_EQ(glass::snap_to_subpixels(10.3, 4), 10 * kScale + 5 * 16);  // 10.3·16 = 164.8 → 165 sixteenths
+  EXPECT_EQ(glass::snap_to_subpixels(-0.03, 4), 0);
+  std::mt19937 random(9);
+  std::uniform_real_distribution<double> x(-5000, 5000);
+  for (int i = 0; i < 10000; ++i) {
+    const double v = x(random);
+    ASSERT_EQ(glass::snap_to_subpixels(v, 8), std::int64_t(std::nearbyint(v * kScale))) << v;
+    for (int bits = 0; bits < 8; ++bits) {
+      const std::int64_t step = std::int64_t{1} << (8 - bits), s = glass::snap_to_subpixels(v, bits);
+      ASSERT_EQ(s % step, 0) << v << " at " << bits << " bits";
+      ASSERT_LE(std::abs(double(s) - v * kScale), double(step) / 2) << v << " at " << bits << " bits";
+    }
+  }
+  // Through setup: with 0 bits a vertex at window x 32.4 lands on the pixel corner 32.
+  Triangle<0> t;
+  const float ndc = float(32.4 / 32.0 - 1.0);
+  ASSERT_EQ(glass::setup_triangle<0>({{ndc, 0, 0, 1}, {}}, {{0.9f, 0.9f, 0, 1}, {}}, {{0.9f, -0.9f, 0, 1}, {}}, {},
+                                     kViewport, Cull::none, t, 0),
+            SetupResult::ok);
+  for (const auto& w : t.window) EXPECT_EQ(w[0] % kScale, 0) << w[0];
+  EXPECT_TRUE(std::any_of(t.window.begin(), t.window.end(), [](const auto& w) { return w[0] == 32 * kScale; }));
+}
+
+TEST(Setup, SubpixelBitsOutOfRangeAreAnErrorNamingThem) {
+  glass::RenderTarget target(8, 8);
+  const glass::Mesh quad = glass::make_quad();
+  struct Flat {
+    struct Varyings {};
+    glass::VertexOut<Varyings> vertex(const glass::MeshVertex& v) const { return {vec4(v.position, 1), {}}; }
+    std::optional<vec4> fragment(const glass::Fragment<Varyings>&) const { return vec4(1); }
+  };
+  for (const int bits : {-1, 9})
+    try {
+      glass::draw(target, quad, Flat{}, {.subpixel_bits = bits});
+      ADD_FAILURE() << bits << " accepted";
+    } catch (const glass::Error& e) {
+      EXPECT_NE(std::string(e.what()).find("subpixel_bits " + std::to_string(bits)), std::string::npos) << e.what();
+    }
+  for (const int bits : {0, 4, 8}) EXPECT_NO_THROW(glass::draw(target, quad, Flat{}, {.subpixel_bits = bits}));
+}
+
 TEST(Setup, CounterClockwiseInNdcIsFrontFacing) {
   Triangle<0> t;
   ASSERT_EQ(setup(kA, kB, kC, t), SetupResult::ok);

@@ -101,7 +101,8 @@ GLASS_INLINE_FRAGMENT inline void process_fragment(RenderTarget& target, const S
 // for each triangle of the clipped polygon's fan that setup keeps.
 template <class V, class Emit>
 void set_up_primitive(const std::vector<VertexOut<V>>& shaded, std::span<const std::uint32_t> indices, std::size_t i,
-                      const ClipPlanes& planes, const Rect& viewport, Cull cull, DrawStats& stats, Emit&& emit) {
+                      const ClipPlanes& planes, const Rect& viewport, Cull cull, int subpixel_bits, DrawStats& stats,
+                      Emit&& emit) {
   constexpr int N = varying_count<V>;
   auto corners = assemble_triangle(shaded, indices, i);  // primitive assembly
   ++stats.triangles_in;
@@ -120,7 +121,8 @@ void set_up_primitive(const std::vector<VertexOut<V>>& shaded, std::span<const s
   for (int k = 1; k + 1 < polygon.count; ++k) {  // the clipped polygon as a fan
     Triangle<N> t;                               // setup
     const SetupResult setup = setup_triangle(polygon.vertices[0], polygon.vertices[std::size_t(k)],
-                                             polygon.vertices[std::size_t(k) + 1], corners[0].varyings, viewport, cull, t);
+                                             polygon.vertices[std::size_t(k) + 1], corners[0].varyings, viewport, cull, t,
+                                             subpixel_bits);
     if (setup == SetupResult::culled) ++stats.triangles_culled;
     if (setup == SetupResult::zero_area) ++stats.triangles_zero_area;
     if (setup != SetupResult::ok) continue;
@@ -174,13 +176,14 @@ DrawStats draw(RenderTarget& target, std::span<const Vertex> vertices, std::span
   const bool depth_test = options.depth_test && target.has_depth();
   const int threads = resolve_threads(options.threads);
   check_tile_size(options.tile_size);
+  check_subpixel_bits(options.subpixel_bits);
   const std::size_t triangle_count = indices.size() / 3;
   DrawStats stats;
 
   const auto shaded = run_vertex_stage(vertices, shader, threads);  // vertex stage
   stats.vertices_shaded = shaded.size();
   const auto set_up = [&](std::size_t i, DrawStats& s, auto&& emit) {  // assemble, clip, set up
-    set_up_primitive(shaded, indices, i, planes, viewport, options.cull, s, emit);
+    set_up_primitive(shaded, indices, i, planes, viewport, options.cull, options.subpixel_bits, s, emit);
   };
   const auto shade = [&](const SetUpTriangle<N>& t, const Rect& rect, DrawStats& s) {  // rasterize, shade, write
     rasterize_and_shade(target, shader, t, rect, options, depth_test, shaded, indices, s);

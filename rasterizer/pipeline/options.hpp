@@ -45,6 +45,10 @@ struct DrawOptions {
   int threads = 0;
   int tile_size = 128;  // pixels a side of the screen tiles triangles are binned into (threads != 1)
   Rasterizer rasterizer = Rasterizer::halfspace;
+  // Fractional bits vertices snap to (setup.hpp), 0 to 8: 8 (1/256 pixel, as D3D11 and Vulkan
+  // implementations do) is the default and the most accurate; fewer is an accuracy knob that
+  // shows why sub-pixel precision matters (examples/08_accuracy_cost).
+  int subpixel_bits = 8;
   PixelTrace* trace = nullptr;  // record every fragment at trace->pixel into it (trace.hpp)
   const char* label = "";       // what the trace calls this draw
 };

@@ -24,6 +24,22 @@ namespace glass {
 inline constexpr int kSubpixelBits = 8;
 inline constexpr std::int64_t kSubpixelScale = std::int64_t{1} << kSubpixelBits;
 
+// DrawOptions::subpixel_bits: fewer fractional bits snap vertices to a coarser grid (1/2^bits
+// pixel), still expressed in 1/256 pixel units, so everything after the snap is unchanged and
+// 8 bits is exactly the default path. An accuracy knob for teaching: at 0 bits every vertex
+// jumps from pixel corner to pixel corner and slowly moving edges crawl.
+inline void check_subpixel_bits(int bits) {
+  if (bits < 0 || bits > kSubpixelBits)
+    throw Error("draw: subpixel_bits " + std::to_string(bits) + " is out of range [0, " + std::to_string(kSubpixelBits) +
+                "]");
+}
+
+// x (in pixels) snapped to the nearest multiple of 1/2^bits pixel, in 1/256 pixel units.
+inline std::int64_t snap_to_subpixels(double x, int bits) {
+  if (bits == kSubpixelBits) return std::int64_t(std::nearbyint(x * kSubpixelScale));
+  return std::int64_t(std::nearbyint(std::ldexp(x, bits))) * (std::int64_t{1} << (kSubpixelBits - bits));
+}
+
 // Window coordinates stay within ±kGuardBandPixels: with 8 fractional bits a snapped
 // coordinate needs 28 bits, an edge function value at most 58, well inside int64.
 inline constexpr double kGuardBandPixels = double(1 << 19);
@@ -78,10 +94,12 @@ inline EdgeEquation make_edge(const std::array<std::int64_t, 2>& from, const std
 }
 
 // Sets up the triangle (a, b, c), already clipped, with `provoking` the original
-// triangle's first vertex. The winding is the one the vertex stage produced.
+// triangle's first vertex. The winding is the one the vertex stage produced. Vertices snap
+// to 1/2^subpixel_bits pixel (DrawOptions::subpixel_bits; 8, the default, is 1/256).
 template <int N>
 SetupResult setup_triangle(const ClipVertex<N>& a, const ClipVertex<N>& b, const ClipVertex<N>& c,
-                           const std::type_identity_t<Floats<N>>& provoking, const Rect& viewport, Cull cull, Triangle<N>& t) {
+                           const std::type_identity_t<Floats<N>>& provoking, const Rect& viewport, Cull cull, Triangle<N>& t,
+                           int subpixel_bits = kSubpixelBits) {
   const ClipVertex<N>* v[3] = {&a, &b, &c};
   for (int i = 0; i < 3; ++i) {
     const vec4& p = v[i]->position;
@@ -93,7 +111,7 @@ SetupResult setup_triangle(const ClipVertex<N>& a, const ClipVertex<N>& b, const
     const double y = viewport.y0 + (1.0 - double(p.y) * inv_w) * 0.5 * viewport.height();
     GLASS_DCHECK(std::abs(x) <= 2 * kGuardBandPixels && std::abs(y) <= 2 * kGuardBandPixels,
                  "window (" + std::to_string(x) + ", " + std::to_string(y) + ") is outside the guard band");
-    t.window[i] = {std::int64_t(std::nearbyint(x * kSubpixelScale)), std::int64_t(std::nearbyint(y * kSubpixelScale))};
+    t.window[i] = {snap_to_subpixels(x, subpixel_bits), snap_to_subpixels(y, subpixel_bits)};
     t.z[i] = float(std::clamp(double(p.z) * inv_w, 0.0, 1.0));
     t.q[i] = float(inv_w);
     t.varyings[i] = v[i]->varyings;
