@@ -134,6 +134,8 @@ TEST_F(AccuracyCost, TheStepsUpThatMustHelpDo) {
   EXPECT_GT(rmse("subpixel", "4 bits"), 0);
   // The baked map brings back detail on the simplified mesh.
   EXPECT_LT(rmse("shading", "normal-mapped"), rmse("shading", "Phong, low"));
+  // The lecture's tangents do not decode a map baked against MikkTSpace exactly.
+  EXPECT_GT(rmse("tangents", "lecture tangents, per fragment"), 0);
   // Reversed float depth z-fights less than standard at the same near plane.
   EXPECT_GT(setting("depth", "standard, near 0.05").error.share_off, 0.01);
   EXPECT_LT(setting("depth", "reversed").error.share_off, setting("depth", "standard, near 0.05").error.share_off);

@@ -466,7 +466,9 @@ inline std::vector<Knob> knobs(const Assets& a, const Options& o) {
   k.push_back({"derivatives", "Derivatives for the level of detail",
                "The same ground: the LOD comes from the screen-space derivatives of uv, either a GPU's differences "
                "across each 2x2 quad (one value for 4 pixels, a one-sided difference) or Glass's exact analytic ones.",
-               ground_reference, "Exact derivatives pick the level each pixel needs, not the one its quad shares.",
+               ground_reference, "Exact derivatives give each pixel the level of its own footprint instead of a "
+               "difference across its quad (Glass interpolates the varyings at the quad's other pixels for those, so "
+               "here they cost more, not less); on this plane the two errors are within a few percent of each other.",
                {{"trilinear, 2x2 quad differences", ground(trilinear, true)},
                 {"trilinear, analytic", ground(trilinear, false)},
                 {"anisotropic 16x, 2x2 quad differences", ground(aniso(16), true)},
@@ -545,14 +547,15 @@ inline std::vector<Knob> knobs(const Assets& a, const Options& o) {
                "The " + low_tris + "-triangle sphere with a normal map baked against MikkTSpace frames (the asset a "
                "MikkTSpace baker would ship), shown with the lecture's tangents or MikkTSpace's, and with the frame "
                "re-orthonormalised per vertex (TangentSpaceNormalMapShader: light and eye taken into tangent space "
-               "at the vertices) or per fragment (WorldSpaceNormalMapShader, as the baker does).",
-               "Phong on the high-poly mesh", "Only the frames the map was baked with decode it as baked: matching "
-               "the generator and re-orthonormalising per fragment removes the seams and faint wrong shading.",
+               "at the vertices and interpolated) or per fragment (WorldSpaceNormalMapShader, as the baker does).",
+               "MikkTSpace frames re-orthonormalised per fragment: the map decoded exactly as it was baked (the "
+               "error against the high-poly mesh, mostly the silhouette, is the shading knob's)",
+               "Only the frames the map was baked with decode it as baked: other tangents turn every mapped normal "
+               "a little, and per-vertex frames bend it between the vertices of these large triangles.",
                {{"lecture tangents, per vertex", lit(&l->low, Lit::tangent_space_map, &l->low_mikk_map)},
                 {"lecture tangents, per fragment", lit(&l->low, Lit::world_space_map, &l->low_mikk_map)},
                 {"MikkTSpace, per vertex", lit(&l->low_mikk, Lit::tangent_space_map, &l->low_mikk_map)},
-                {"MikkTSpace, per fragment", lit(&l->low_mikk, Lit::world_space_map, &l->low_mikk_map)},
-                high}});
+                {"MikkTSpace, per fragment", lit(&l->low_mikk, Lit::world_space_map, &l->low_mikk_map), true}}});
 
   const auto panels = [=](bool reversed, float near, bool only) -> RenderFn {
     return [=](int t) { return render_panels(reversed, near, only, w, h, t); };
@@ -615,7 +618,7 @@ inline std::string buys(const KnobResult& k) {
   if (first == best) return first->name + " is already the most accurate setting short of the reference.";
   std::string s = "From " + first->name + " to " + best->name + ": RMSE " + significant(first->error.rmse) + " → " +
                   significant(best->error.rmse);
-  if (best->error.rmse > 0) s += " (" + significant(first->error.rmse / best->error.rmse, 2) + "x less)";
+  if (best->error.rmse > 0) s += " (" + significant(first->error.rmse / best->error.rmse, 3) + "x less)";
   s += ", pixels off " + percent(first->error.share_off) + " % → " + percent(best->error.share_off) + " %, for " +
        fixed(best->ms1 / first->ms1, 2) + "x the time at 1 thread.";
   return s;
@@ -653,7 +656,7 @@ inline Report run(const Options& o, std::ostream& log) {
       if (at_two.pixels != result.image.pixels)
         throw glass::Error("accuracy_cost: " + knob.id + " / " + s.name + ": the image at 2 threads differs from 1");
       log << "  " << knob.id << ": " << s.name << ": " << fixed(result.ms1, 2) << " ms (1 thread), "
-          << fixed(result.ms2, 2) << " ms (2)\n";
+          << fixed(result.ms2, 2) << " ms (2)" << std::endl;  // flushed: the run takes minutes
       if (!s.shared.empty()) shared.emplace(s.shared, result);
       r.settings.push_back(std::move(result));
     }
@@ -703,7 +706,7 @@ inline void write_report(const Report& report, const fs::path& dir) {
     for (const SettingResult& s : k.settings) {
       const std::string name = s.reference && s.name.rfind("reference", 0) != 0 ? s.name + " (reference)" : s.name;
       md << "| " << name << " | " << fixed(s.ms1, 2) << " | " << fixed(s.ms2, 2) << " | " << fixed(s.relative, 2)
-         << "x | " << significant(s.error.rmse, 3) << " | " << (s.reference ? "∞" : fixed(s.error.psnr, 1)) << " | "
+         << "x | " << significant(s.error.rmse, 3) << " | " << (std::isinf(s.error.psnr) ? "∞" : fixed(s.error.psnr, 1)) << " | "
          << significant(s.error.max_error, 3) << " | " << percent(s.error.share_off) << " |\n";
       csv << k.id << ",\"" << s.name << "\"," << (s.reference ? 1 : 0) << "," << fixed(s.ms1, 3) << ","
           << fixed(s.ms2, 3) << "," << fixed(s.relative, 4) << "," << significant(s.error.rmse, 6) << ","
