@@ -216,3 +216,36 @@ TEST(AccuracyCostMetrics, RmsePsnrMaxAndShareOffOnKnownImages) {
 }
 
 }  // namespace
+
+namespace {
+
+// The heat map: black where the 8-bit sRGB images agree, the ramp's top (white) at full scale
+// and beyond, brighter for larger differences in between.
+TEST(AccuracyCostPictures, TheHeatMapIsBlackWhereImagesAgreeAndBrighterWhereTheyDiffer) {
+  glass::Image a(3, 1, glm::vec4(0, 0, 0, 1)), b = a;
+  b.at(1, 0) = glm::vec4(glass::srgb_to_linear(8.0f / 255), 0, 0, 1);   // 8 levels off in red
+  b.at(2, 0) = glm::vec4(0, 0, 1, 1);                                    // 255 levels off in blue
+  EXPECT_EQ(accuracy_cost::srgb8_difference(a.at(1, 0), b.at(1, 0)), 8);
+  EXPECT_EQ(accuracy_cost::srgb8_difference(a.at(2, 0), b.at(2, 0)), 255);
+  const glass::Image map = accuracy_cost::heat_map(b, a, 32);
+  EXPECT_EQ(map.at(0, 0), glm::vec4(0, 0, 0, 1));
+  EXPECT_EQ(map.at(2, 0), glm::vec4(1, 1, 1, 1));
+  const auto lightness = [](glm::vec4 c) { return c.r + c.g + c.b; };
+  EXPECT_GT(lightness(map.at(1, 0)), 0);
+  EXPECT_LT(lightness(map.at(1, 0)), lightness(accuracy_cost::heat_color(16, 32)));
+  EXPECT_THROW(accuracy_cost::heat_map(a, glass::Image(2, 1)), glass::Error);
+}
+
+TEST(AccuracyCostPictures, AContactSheetHoldsEveryPanelAndRefusesMixedSizes) {
+  const glass::Image red(40, 30, glm::vec4(1, 0, 0, 1)), blue(40, 30, glm::vec4(0, 0, 1, 1));
+  const glass::Image sheet = accuracy_cost::contact_sheet("two", {{"red", red}, {"blue", blue}, {"red", red}}, 2);
+  EXPECT_GE(sheet.width, 2 * 40);
+  EXPECT_GE(sheet.height, 2 * 30);
+  // Some pixel of each colour survives (the labels cover only a corner of each panel).
+  const auto has = [&](glm::vec4 c) { return std::find(sheet.pixels.begin(), sheet.pixels.end(), c) != sheet.pixels.end(); };
+  EXPECT_TRUE(has(glm::vec4(1, 0, 0, 1)));
+  EXPECT_TRUE(has(glm::vec4(0, 0, 1, 1)));
+  EXPECT_THROW(accuracy_cost::contact_sheet("mixed", {{"red", red}, {"small", glass::Image(20, 30)}}, 2), glass::Error);
+}
+
+}  // namespace

@@ -60,10 +60,12 @@ int main(int argc, char** argv) try {
   std::filesystem::path out = "out";
   accuracy_cost::Options options;
   bool out_given = false;
+  for (int i = 1; i < argc; ++i)  // --fast first, so that --runs and --size change it wherever they are
+    if (std::string(argv[i]) == "--fast") options = accuracy_cost::fast_options();
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--fast") {
-      options = accuracy_cost::fast_options();
+      continue;
     } else if (arg == "--runs" && i + 1 < argc) {
       options.runs = whole_number("--runs", argv[++i]);
     } else if (arg == "--size" && i + 1 < argc) {
@@ -90,6 +92,7 @@ int main(int argc, char** argv) try {
   std::cout << "wrote " << (dir / "report.md").string() << ", report.csv, tradeoff.png and the images, in "
             << accuracy_cost::fixed(report.seconds, 0) << " s\n";
 } catch (const std::exception& e) {
-  std::cerr << "accuracy_cost: " << e.what() << "\n";
+  const std::string what = e.what();  // the header's own errors already say where they come from
+  std::cerr << (what.rfind("accuracy_cost: ", 0) == 0 ? "" : "accuracy_cost: ") << what << "\n";
   return 1;
 }
