@@ -279,6 +279,32 @@ TEST(Tiles, OptionsOutOfRangeAreErrorsNamingTheValue) {
   EXPECT_EQ(glass::resolve_threads(5), 5);
 }
 
+// tile_size 4 on 2048x2048 pixels would be 262,144 tiles (a bin each per chunk): refused,
+// with the smallest tile size that fits; 1024x1024 at 4 (65,536 tiles) draws. The
+// single-threaded mode has no tiles, so it does not care.
+TEST(Tiles, TooManyTilesAreAnErrorNamingATileSizeThatFits) {
+  const glass::Mesh quad = glass::make_quad();
+  struct White {
+    struct Varyings {};
+    glass::VertexOut<Varyings> vertex(const glass::MeshVertex& v) const { return {glass::vec4(v.position, 1), {}}; }
+    std::optional<glass::vec4> fragment(const glass::Fragment<Varyings>&) const { return glass::vec4(1); }
+  };
+  RenderTarget big(2048, 2048);
+  try {
+    glass::draw(big, quad, White{}, {.threads = 2, .tile_size = 4});
+    ADD_FAILURE() << "262,144 tiles accepted";
+  } catch (const glass::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("tile_size 4 cuts the 2048x2048 pixels into 262144 tiles"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("at least 8"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(glass::draw(big, quad, White{}, {.threads = 2, .tile_size = 8}));
+  EXPECT_NO_THROW(glass::draw(big, quad, White{}, {.threads = 1, .tile_size = 4}));
+  RenderTarget square(1024, 1024);
+  EXPECT_NO_THROW(glass::draw(square, quad, White{}, {.threads = 2, .tile_size = 4}));
+  EXPECT_EQ(square.color(512, 512), glass::vec4(1));
+}
+
 TEST(Tiles, AnExceptionInAShaderOnAHelperThreadReachesTheCaller) {
   struct Throwing {
     struct Varyings {};

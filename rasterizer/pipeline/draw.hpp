@@ -177,6 +177,8 @@ DrawStats draw(RenderTarget& target, std::span<const Vertex> vertices, std::span
   const int threads = resolve_threads(options.threads);
   check_tile_size(options.tile_size);
   check_subpixel_bits(options.subpixel_bits);
+  const TileGrid grid(pixels, options.tile_size);
+  if (threads != 1) check_tile_count(grid);  // the single-threaded mode has no tiles
   const std::size_t triangle_count = indices.size() / 3;
   DrawStats stats;
 
@@ -194,7 +196,7 @@ DrawStats draw(RenderTarget& target, std::span<const Vertex> vertices, std::span
         shade(SetUpTriangle<N>{t, std::uint32_t(i), fan, clipped}, pixels, stats);
       });
   } else {  // tiles.hpp: set up and bin in parallel, then the tiles in parallel
-    stats += draw_tiled<N>(triangle_count, TileGrid(pixels, options.tile_size), threads, set_up, shade);
+    stats += draw_tiled<N>(triangle_count, grid, threads, set_up, shade);
   }
   counters().varying_floats_interpolated += stats.fragments_shaded * std::uint64_t(N);
   if (options.trace) ++options.trace->draws;

@@ -43,7 +43,8 @@ struct DrawOptions {
   // every core; 1 = the single-threaded mode, the whole draw on the calling thread, triangle
   // by triangle, for stepping through in a debugger. The image is the same for every count.
   int threads = 0;
-  int tile_size = 128;  // pixels a side of the screen tiles triangles are binned into (threads != 1)
+  int tile_size = 128;  // pixels a side of the screen tiles triangles are binned into (threads != 1), 4 to
+                        // 16384, at most 65,536 tiles a draw (tiles.hpp, kMaxTiles)
   Rasterizer rasterizer = Rasterizer::halfspace;
   // Fractional bits vertices snap to (setup.hpp), 0 to 8: 8 (1/256 pixel, as D3D11 and Vulkan
   // implementations do) is the default and the most accurate; fewer is an accuracy knob that

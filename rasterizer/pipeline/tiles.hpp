@@ -56,6 +56,12 @@ inline void check_tile_size(int tile_size) {
                 ", " + std::to_string(kMaxViewportSize) + "]");
 }
 
+// At most this many screen tiles a draw: each 2,048-triangle chunk keeps a bin per tile, so
+// tile_size 4 on a 16384² target (16M tiles) would ask for gigabytes. 65,536 tiles cost at
+// most ~55 MB of bins and statistics; tile_size 4 is allowed up to 1024x1024 pixels, the
+// default 128 always (16384² is 16,384 tiles).
+inline constexpr std::size_t kMaxTiles = 65536;
+
 // One triangle as setup left it, with what a fragment and its trace need to know of it.
 template <int N>
 struct SetUpTriangle {
@@ -93,6 +99,17 @@ struct TileGrid {
       for (int tx = tx0; tx <= tx1; ++tx) f(std::size_t(ty) * std::size_t(columns) + std::size_t(tx));
   }
 };
+
+// A tile grid of more than kMaxTiles tiles is refused, naming the tile size, the pixels and the
+// smallest tile size that would do.
+inline void check_tile_count(const TileGrid& grid) {
+  if (grid.count() <= kMaxTiles) return;
+  int enough = grid.size;
+  while (TileGrid(grid.pixels, enough).count() > kMaxTiles) ++enough;
+  throw Error("draw: tile_size " + std::to_string(grid.size) + " cuts the " + std::to_string(grid.pixels.width()) + "x" +
+              std::to_string(grid.pixels.height()) + " pixels into " + std::to_string(grid.count()) +
+              " tiles, more than " + std::to_string(kMaxTiles) + ": use a tile_size of at least " + std::to_string(enough));
+}
 
 // Steps 2 and 3 above for `triangle_count` input triangles.
 //   set_up(i, stats, emit): assembles, clips and sets up input triangle i, calling
