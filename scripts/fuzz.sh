@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets (the "fuzz" preset: clang, ASan + UBSan, into build/fuzz) and
+# Builds the libFuzzer targets (in the "asan" preset's build, build/asan: clang, ASan + UBSan,
+# the same build the sanitizer tests use, so the suite compiles the library once for both) and
 # runs each for a bounded time: bash scripts/fuzz.sh [seconds per target, default 60] [target...]
 # Targets: obj gltf rasterizer (default: all). Each starts from its committed seed corpus
 # fuzz/corpus/<target>/ and the regressions fuzz/crashes/<target>/, read-only; what it
@@ -26,8 +27,8 @@ if ((${#missing[@]})); then
   DEBIAN_FRONTEND=noninteractive "${as_root[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-cmake --preset fuzz >/dev/null
-cmake --build --preset fuzz --target "${targets[@]/%/_fuzzer}"
+cmake --preset asan >/dev/null
+cmake --build --preset asan --target "${targets[@]/%/_fuzzer}"
 
 # The loader targets write each input to a scratch file (under temp_directory_path()): in
 # memory that is three times faster than on disk.
@@ -45,7 +46,7 @@ for t in "${targets[@]}"; do
   # The first corpus directory is where libFuzzer writes new inputs: the scratch one.
   # Leaks count, except inside OpenImageIO (fuzz/lsan.supp says why).
   if ! UBSAN_OPTIONS=print_stacktrace=1 LSAN_OPTIONS="suppressions=$PWD/fuzz/lsan.supp:print_suppressions=0" \
-      "build/fuzz/fuzz/${t}_fuzzer" "$work" "fuzz/corpus/$t" "fuzz/crashes/$t" "${dict[@]}" \
+      "build/asan/fuzz/${t}_fuzzer" "$work" "fuzz/corpus/$t" "fuzz/crashes/$t" "${dict[@]}" \
       -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
       -artifact_prefix="$artifacts/" 2>"build/fuzz/$t.log"; then
     failed+=("$t")
@@ -61,7 +62,7 @@ if ((${#failed[@]})); then
     for f in build/fuzz/crashes/"$t"/*; do
       [ -f "$f" ] || continue
       echo "  $f"
-      echo "    replay:           build/fuzz/fuzz/${t}_fuzzer $f"
+      echo "    replay:           build/asan/fuzz/${t}_fuzzer $f"
       echo "    keep as a test:   cp $f fuzz/crashes/$t/<what-it-is>  (tests/fuzz_regression_test replays it)"
     done
   done

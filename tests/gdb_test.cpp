@@ -125,8 +125,21 @@ TEST(Gdb, PrettyPrintersFormatGlmAndGlassTypes) {
 // README's recipe: GLASS_BREAK_AT stops the program (SIGTRAP) just before the shader call;
 // glass-fragment selects the caller's frame, glass-shader runs on into HelloTextureShader::fragment
 // for that same pixel, where the shader's argument `f` is printed.
+// Under clang's AddressSanitizer (scripts/asan.sh's build) gdb's breakpoint on
+// HelloTextureShader::fragment lands before the instrumented prologue has stored the
+// arguments: `this` and `f` read as garbage there (seen: f = <error reading variable>). The recipe is for the ordinary builds;
+// this test runs in the Release suite (step 1), where it is what a user does.
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define GLASS_GDB_UNDER_CLANG_ASAN 1
+#endif
+#endif
+
 TEST(Gdb, StopsInTheFragmentShaderOfTheChosenPixelAndPrintsItsVarying) {
   if (!have_gdb()) GTEST_SKIP() << "gdb is not installed (Debian: apt-get install gdb)";
+#ifdef GLASS_GDB_UNDER_CLANG_ASAN
+  GTEST_SKIP() << "under clang's AddressSanitizer the shader's arguments are not in place where gdb stops";
+#endif
   const glm::ivec2 pixel{301, 187};  // on the cube's front face
   const std::vector<RecordingShader::Varyings> expected = varyings_at(pixel);
   ASSERT_EQ(expected.size(), 1u) << "the front face alone covers the pixel (back faces are culled)";

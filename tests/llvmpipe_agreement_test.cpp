@@ -64,10 +64,20 @@ constexpr Tolerance kPhongTrilinear{.min_psnr_db = 50, .max_share_over_1 = 0.03,
 constexpr Tolerance kPhongTrilinearSameLod{.min_psnr_db = 65, .max_share_over_1 = 0.001, .max_share_over_8 = 0};
 constexpr Tolerance kPhongQuad{.min_psnr_db = 80, .max_share_over_1 = 0.0001, .max_share_over_8 = 0};
 
+// gcc defines __SANITIZE_ADDRESS__ under -fsanitize=address; clang 14 only answers __has_feature.
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define GLASS_CLANG_ASAN 1
+#endif
+#endif
+#ifndef GLASS_CLANG_ASAN
+#define GLASS_CLANG_ASAN 0
+#endif
+
 class LlvmpipeAgreement : public testing::Test {
  protected:
   static void SetUpTestSuite() {
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(__SANITIZE_ADDRESS__) || GLASS_CLANG_ASAN
     // LLVM's JIT (llvmpipe compiles its shaders at run time) registers the new code's unwind
     // tables while holding the unwinder's lock and allocates there; ASan's slow unwinder, which
     // scripts/asan.sh turns on for full leak stacks (fast_unwind_on_malloc=0), takes the same lock

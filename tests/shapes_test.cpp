@@ -85,7 +85,8 @@ TEST(Shapes, UvSphereAtSeveralResolutions) {
       EXPECT_NEAR(glm::length(v.position), radius, 1e-6f * radius);
       EXPECT_NEAR(glm::length(v.normal - v.position / radius), 0.0f, 1e-6f);
     }
-    const auto at = [&](int i, int j) { return m.vertices[std::size_t(j * (segments + 1) + i)]; };
+    const int columns = segments + 1;  // clang 14 cannot capture a structured binding
+    const auto at = [&](int i, int j) { return m.vertices[std::size_t(j * columns + i)]; };
     for (int j = 0; j <= rings; ++j) {  // the seam: u = 0 and u = 1 columns at the same places, exactly
       EXPECT_EQ(at(0, j).position, at(segments, j).position) << j;  // bit for bit: same angle
       if (j > 0 && j < rings) {
