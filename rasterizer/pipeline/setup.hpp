@@ -34,10 +34,10 @@ inline void check_subpixel_bits(int bits) {
                 "]");
 }
 
-// x (in pixels) snapped to the nearest multiple of 1/2^bits pixel, in 1/256 pixel units.
+// x (in pixels) snapped to the nearest multiple of 1/2^bits pixel, in 1/256 pixel units. Scaling
+// by a power of two is exact, so at 8 bits this is nearbyint(x · 256) · 1, the default snap.
 inline std::int64_t snap_to_subpixels(double x, int bits) {
-  if (bits == kSubpixelBits) return std::int64_t(std::nearbyint(x * kSubpixelScale));
-  return std::int64_t(std::nearbyint(std::ldexp(x, bits))) * (std::int64_t{1} << (kSubpixelBits - bits));
+  return std::int64_t(std::nearbyint(x * double(std::int64_t{1} << bits))) * (std::int64_t{1} << (kSubpixelBits - bits));
 }
 
 // Window coordinates stay within ±kGuardBandPixels: with 8 fractional bits a snapped
