@@ -66,7 +66,7 @@ layout(location = 3) in vec4 a_tangent;
 #if defined(GOURAUD_TEXTURED)
 out vec3 v_diffuse_light;
 out vec2 v_uv;
-#elif defined(PHONG_TEXTURED) || defined(PHONG)
+#elif defined(PHONG_TEXTURED) || defined(PHONG) || defined(STUDENT)
 out vec3 v_world_position;
 out vec3 v_normal;
 out vec2 v_uv;
@@ -96,7 +96,7 @@ void main() {
   if (d > 0.0) diffuse += u_light_color * attenuation(d) * lambert(n, safe_normalize(to_light, vec3(0, 0, 1)));
   v_diffuse_light = diffuse;
   v_uv = a_uv;
-#elif defined(PHONG_TEXTURED) || defined(PHONG)
+#elif defined(PHONG_TEXTURED) || defined(PHONG) || defined(STUDENT)
   v_world_position = vec3(world);
   v_normal = u_normals * a_normal;
   v_uv = a_uv;
@@ -117,7 +117,7 @@ out vec4 o_color;
 #if defined(GOURAUD_TEXTURED)
 in vec3 v_diffuse_light;
 in vec2 v_uv;
-#elif defined(PHONG_TEXTURED) || defined(PHONG)
+#elif defined(PHONG_TEXTURED) || defined(PHONG) || defined(STUDENT)
 in vec3 v_world_position;
 in vec3 v_normal;
 in vec2 v_uv;
@@ -183,6 +183,16 @@ void main() {
   o_color = vec4(shade(u_diffuse, v_world_position, n), 1.0);
 #elif defined(HELLO_TEXTURE)
   o_color = texture(u_base_color, v_uv);
+#elif defined(STUDENT)
+  // student_shader.hpp, line for line
+  vec3 n = normalize(v_normal);
+  vec3 l = normalize(u_light_position - v_world_position);
+  vec3 v = normalize(u_eye - v_world_position);
+  vec3 h = normalize(l + v);
+  vec3 albedo = texture(u_base_color, v_uv).rgb;
+  float diffuse = max(dot(n, l), 0.0);
+  float lobe = pow(max(dot(n, h), 0.0), u_shininess);
+  o_color = vec4(albedo * (u_ambient + diffuse * u_light_color) + u_specular * lobe * u_light_color, 1.0);
 #endif
 }
 )";
@@ -195,6 +205,7 @@ const char* shading_define(Shading s) {
     case Shading::normal_mapped: return "#define NORMAL_MAPPED\n";
     case Shading::phong: return "#define PHONG\n";
     case Shading::hello_texture: return "#define HELLO_TEXTURE\n";
+    case Shading::student: return "#define STUDENT\n";
   }
   return "";
 }

@@ -2,7 +2,7 @@
 //
 //   build/release/benchmarks/llvmpipe_compare [--scene NAME]... [--frames N] [--warmup N]
 //                                             [--threads 1,2] [--size WxH] [--out DIR]
-//                                             [--gl-color rgba32f|srgb8] [--gl-lod implicit|exact]
+//                                             [--gl-color both|rgba32f|srgb8] [--gl-lod implicit|exact]
 //
 // For each scene and thread count T it times `warmup` unmeasured frames, then `frames` measured
 // ones: Glass = clear + draw with DrawOptions::threads = T; llvmpipe = glClear + glDrawElements +
@@ -12,9 +12,11 @@
 // creates its own EGL display; the child hands its time and image back through shared memory.
 // The images are compared as Glass saves them, 8-bit sRGB (PSNR, and the share of pixels whose
 // largest channel difference exceeds 1 and 8 levels). It prints; it never fails for speed.
-// GL draws into RGBA32F by default, the linear floats a Glass RenderTarget holds, so both do the
-// same work; --gl-color srgb8 gives llvmpipe an SRGB8_ALPHA8 buffer (encoded on write, as a
-// window's), its faster 8-bit path, to show what that costs. --gl-lod exact makes the textured
+// llvmpipe is timed with both colour buffers in the same run (--gl-color both, the default):
+// RGBA32F, the linear floats a Glass RenderTarget holds, and SRGB8_ALPHA8 (encoded on write, as
+// a window's), its 8-bit path and the one a user of llvmpipe gets by default, faster on most
+// scenes. The ratio is taken against the faster of the two for each scene and thread count:
+// llvmpipe at its best. --gl-color rgba32f or srgb8 times one of them only. --gl-lod exact makes the textured
 // shaders pass Glass's level of detail to textureLod (gl_renderer.hpp's GlLod), to show that the
 // remaining difference in those scenes is llvmpipe's approximate log2.
 // Exit status 1 only on an error (no EGL / llvmpipe: the message names the missing packages).
@@ -49,11 +51,17 @@ struct Options {
   int width = 1920, height = 1080;
   std::string out;
   glass::bench::GlOptions gl;
+  std::vector<glass::bench::GlColorBuffer> colors{glass::bench::GlColorBuffer::rgba32f,
+                                                  glass::bench::GlColorBuffer::srgb8};
 };
+
+const char* color_name(glass::bench::GlColorBuffer c) {
+  return c == glass::bench::GlColorBuffer::rgba32f ? "RGBA32F" : "SRGB8_ALPHA8";
+}
 
 void usage(std::ostream& o) {
   o << "usage: llvmpipe_compare [--scene NAME]... [--frames N] [--warmup N] [--threads 1,2] [--size WxH] [--out DIR]\n"
-       "                        [--gl-color rgba32f|srgb8] [--gl-lod implicit|exact]\n"
+       "                        [--gl-color both|rgba32f|srgb8] [--gl-lod implicit|exact]\n"
        "  scenes:";
   for (const std::string& n : glass::bench::standard_scene_names()) o << " " << n;
   o << "\n";
@@ -85,9 +93,10 @@ Options parse(int argc, char** argv) {
     else if (a == "--out") o.out = value();
     else if (a == "--gl-color") {
       const std::string v = value();
-      if (v == "rgba32f") o.gl.color = glass::bench::GlColorBuffer::rgba32f;
-      else if (v == "srgb8") o.gl.color = glass::bench::GlColorBuffer::srgb8;
-      else throw glass::Error("llvmpipe_compare: --gl-color '" + v + "' is not rgba32f or srgb8");
+      if (v == "rgba32f") o.colors = {glass::bench::GlColorBuffer::rgba32f};
+      else if (v == "srgb8") o.colors = {glass::bench::GlColorBuffer::srgb8};
+      else if (v == "both") o.colors = {glass::bench::GlColorBuffer::rgba32f, glass::bench::GlColorBuffer::srgb8};
+      else throw glass::Error("llvmpipe_compare: --gl-color '" + v + "' is not both, rgba32f or srgb8");
     } else if (a == "--gl-lod") {
       const std::string v = value();
       if (v == "implicit") o.gl.lod = glass::bench::GlLod::implicit;
@@ -138,7 +147,7 @@ struct GlRun {
 };
 
 // llvmpipe with LP_NUM_THREADS = threads, in a child process (see the top of the file).
-GlRun run_llvmpipe(const StandardScene& scene, int threads, const Options& o) {
+GlRun run_llvmpipe(const StandardScene& scene, int threads, glass::bench::GlColorBuffer color, const Options& o) {
   const std::size_t texels = std::size_t(scene.width) * std::size_t(scene.height);
   const std::size_t bytes = sizeof(ChildResult) + texels * sizeof(glass::vec4);
   void* memory = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
@@ -151,7 +160,9 @@ GlRun run_llvmpipe(const StandardScene& scene, int threads, const Options& o) {
   if (child == 0) {
     try {
       setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 1);
-      glass::bench::GlRenderer gl(scene.width, scene.height, o.gl);
+      glass::bench::GlOptions gl_options = o.gl;
+      gl_options.color = color;
+      glass::bench::GlRenderer gl(scene.width, scene.height, gl_options);
       std::snprintf(result->renderer, sizeof result->renderer, "%s, %s", gl.renderer().c_str(), gl.version().c_str());
       gl.load(scene);
       result->ms = gl.time_ms_per_frame(o.warmup, o.frames);
@@ -219,20 +230,24 @@ int main(int argc, char** argv) {
     const std::size_t name_width = 22;
     for (const std::string& name : o.scenes) {
       const StandardScene scene = glass::bench::make_standard_scene(name, o.width, o.height);
-      std::vector<GlRun> gl;
+      std::vector<std::vector<GlRun>> gl(o.colors.size());  // [colour buffer][thread count]
       // Forked while Glass's thread pool (tiles.cpp) may exist: its workers wait on a condition
       // variable, holding no lock, and the child calls nothing of Glass's but the scene's data.
-      for (int t : o.threads) gl.push_back(run_llvmpipe(scene, t, o));
+      for (std::size_t c = 0; c < o.colors.size(); ++c)
+        for (int t : o.threads) gl[c].push_back(run_llvmpipe(scene, t, o.colors[c], o));
       if (!header_printed) {
-        std::cout << "OpenGL: " << gl[0].renderer << ", colour buffer "
-                  << (o.gl.color == glass::bench::GlColorBuffer::rgba32f ? "RGBA32F" : "SRGB8_ALPHA8")
-                  << ", texture LOD " << (o.gl.lod == glass::bench::GlLod::implicit ? "llvmpipe's (texture())" : "Glass's (textureLod())")
+        std::cout << "OpenGL: " << gl[0][0].renderer << ", colour buffer";
+        for (std::size_t c = 0; c < o.colors.size(); ++c) std::cout << (c ? " and " : " ") << color_name(o.colors[c]);
+        std::cout << ", texture LOD "
+                  << (o.gl.lod == glass::bench::GlLod::implicit ? "llvmpipe's (texture())" : "Glass's (textureLod())")
                   << "\n";
-        if (gl[0].renderer.find("llvmpipe") == std::string::npos)
+        if (gl[0][0].renderer.find("llvmpipe") == std::string::npos)
           std::cout << "warning: the renderer is not llvmpipe; set GALLIUM_DRIVER=llvmpipe\n";
         std::string h = "scene" + std::string(name_width - 5, ' ') + pad("triangles", 10);
-        for (int t : o.threads) h += pad("Glass@" + std::to_string(t), 10);
-        for (int t : o.threads) h += pad("llvmp@" + std::to_string(t), 10);
+        for (int t : o.threads) h += pad("Glass@" + std::to_string(t), 9);
+        for (glass::bench::GlColorBuffer color : o.colors)
+          for (int t : o.threads)
+            h += pad((color == glass::bench::GlColorBuffer::rgba32f ? "lp32f@" : "lp8@") + std::to_string(t), 9);
         for (int t : o.threads) h += pad("ratio@" + std::to_string(t), 9);
         h += pad("PSNR dB", 9) + pad(">1 lvl", 9) + pad(">8 lvl", 9);
         std::cout << h << "\n" << std::string(h.size(), '-') << "\n";
@@ -248,13 +263,18 @@ int main(int argc, char** argv) {
         if (k == 0) glass_image = target.image();
         else glass_deterministic = glass_deterministic && target.image().pixels == glass_image.pixels;
       }
-      const glass::bench::Agreement a = glass::bench::compare_images(glass_image, gl[0].image);
+      const glass::bench::Agreement a = glass::bench::compare_images(glass_image, gl[0][0].image);
 
       std::string row = name + std::string(name_width > name.size() ? name_width - name.size() : 1, ' ') +
                         pad(std::to_string(scene.triangles()), 10);
-      for (double ms : glass_ms) row += pad(fixed(ms, 2), 10);
-      for (const GlRun& g : gl) row += pad(fixed(g.ms, 2), 10);
-      for (std::size_t k = 0; k < gl.size(); ++k) row += pad(fixed(glass_ms[k] / gl[k].ms, 2), 9);
+      for (double ms : glass_ms) row += pad(fixed(ms, 2), 9);
+      for (const std::vector<GlRun>& runs : gl)
+        for (const GlRun& g : runs) row += pad(fixed(g.ms, 2), 9);
+      for (std::size_t k = 0; k < o.threads.size(); ++k) {
+        double best = gl[0][k].ms;
+        for (const std::vector<GlRun>& runs : gl) best = std::min(best, runs[k].ms);
+        row += pad(fixed(glass_ms[k] / best, 2), 9);
+      }
       row += pad(std::isinf(a.psnr_db) ? "inf" : fixed(a.psnr_db, 1), 9);
       row += pad(fixed(100 * a.share_over_1, 2) + "%", 9) + pad(fixed(100 * a.share_over_8, 2) + "%", 9);
       if (!glass_deterministic) row += "  (Glass's image differs between thread counts!)";
@@ -263,13 +283,13 @@ int main(int argc, char** argv) {
       if (!o.out.empty()) {
         const std::filesystem::path dir(o.out);
         glass::save_image(dir / (name + "_glass.png"), glass_image);
-        glass::save_image(dir / (name + "_llvmpipe.png"), gl[0].image);
-        glass::save_image(dir / (name + "_diff.png"), glass::bench::difference_image(glass_image, gl[0].image));
+        glass::save_image(dir / (name + "_llvmpipe.png"), gl[0][0].image);
+        glass::save_image(dir / (name + "_diff.png"), glass::bench::difference_image(glass_image, gl[0][0].image));
       }
     }
-    std::cout << "ratio = Glass ms / llvmpipe ms at the same thread count (below 1: Glass is faster).\n"
-                 "Agreement over 8-bit sRGB RGB of the first thread count's images; >N lvl = share of pixels whose\n"
-                 "largest channel difference exceeds N levels.\n";
+    std::cout << "ratio = Glass ms / llvmpipe ms at the same thread count, llvmpipe's faster colour buffer (below 1:\n"
+                 "Glass is faster). Agreement over 8-bit sRGB RGB of the first thread count's images (llvmpipe's first\n"
+                 "colour buffer); >N lvl = share of pixels whose largest channel difference exceeds N levels.\n";
     rusage self{}, children{};
     getrusage(RUSAGE_SELF, &self);
     getrusage(RUSAGE_CHILDREN, &children);

@@ -6,6 +6,7 @@
 
 #include "01_hello_texture/hello_texture.hpp"
 #include "scene/scene_shader.hpp"
+#include "student_shader.hpp"
 
 #ifndef GLASS_IMAGES_DIR
 #define GLASS_IMAGES_DIR ""
@@ -92,7 +93,8 @@ void quad_camera(StandardScene& s) {
 
 std::vector<std::string> standard_scene_names() {
   return {"SphereFlat", "SphereGouraudTexture", "SpherePhongTrilinear", "SphereNormalMapped",
-          "QuadFlat",   "QuadPhong",            "Sphere400kPhong",      "HelloTextureCube"};
+          "QuadFlat",   "QuadPhong",            "Sphere400kPhong",      "HelloTextureCube",
+          "SphereStudent"};
 }
 
 StandardScene make_standard_scene(const std::string& name, int width, int height, const std::string& images_dir) {
@@ -120,6 +122,11 @@ StandardScene make_standard_scene(const std::string& name, int width, int height
     s.normal_map = make_bump_normal_map(), s.sampler = trilinear();
     s.material.diffuse = vec3(0.75f, 0.55f, 0.35f);
     generate_tangents(s.mesh);
+  } else if (name == "SphereStudent") {
+    // The student's sphere: the checker texture read by texture() (bilinear, level 0, repeat).
+    s.shading = Shading::student;
+    s.base_color = make_checker_texture();
+    s.sampler = SamplerState{.wrap_u = Wrap::repeat, .wrap_v = Wrap::clamp_to_edge};
   } else if (name == "Sphere400kPhong") {
     s.shading = Shading::phong;
     s.material.diffuse = vec3(0.35f, 0.55f, 0.80f);
@@ -158,7 +165,7 @@ DrawStats draw_standard_scene(const StandardScene& s, RenderTarget& target, Draw
                 std::to_string(s.height) + ", the target " + std::to_string(target.width()) + "x" +
                 std::to_string(target.height()));
   options.cull = s.cull;
-  target.clear(s.clear_color, 1.0f);
+  target.clear(s.clear_color, 1.0f, options.threads);  // on the draw's threads
   const mat4 vp = s.view_projection();
   const mat3 normals = normal_matrix(s.model);
   const Sampler2D base{&s.base_color, s.sampler}, normal_map{&s.normal_map, s.sampler};
@@ -193,6 +200,15 @@ DrawStats draw_standard_scene(const StandardScene& s, RenderTarget& target, Draw
       PhongShader shader;
       shader.model = s.model, shader.view_projection = vp, shader.normals = normals;
       shader.lights = &s.lights, shader.material = s.material, shader.eye = s.eye;
+      return draw(target, s.mesh, shader, options);
+    }
+    case Shading::student: {
+      StudentShader shader;
+      shader.model = s.model, shader.view_projection = vp, shader.normals = normals, shader.eye = s.eye;
+      const PointLight& light = s.lights.points.at(0);
+      shader.light_position = light.position, shader.light_color = light.color, shader.ambient = s.lights.ambient;
+      shader.specular = s.material.specular, shader.shininess = s.material.shininess;
+      shader.base_color = base;
       return draw(target, s.mesh, shader, options);
     }
     case Shading::hello_texture: {

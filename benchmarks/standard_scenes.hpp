@@ -14,6 +14,8 @@
 //   Shading::normal_mapped     WorldSpaceNormalMapShader (shaders/normal_mapped.hpp)
 //   Shading::phong             PhongShader (shaders/phong.hpp)
 //   Shading::hello_texture     hello_texture::HelloTextureShader (lesson 1): bilinear, level 0
+//   Shading::student           StudentShader (student_shader.hpp): Blinn-Phong + bilinear texture,
+//                              level 0, in the plainest style (normalize, max, pow, texture)
 // gl_renderer.cpp holds the same formulas in GLSL 330, one #define per shading.
 #pragma once
 
@@ -24,7 +26,7 @@
 
 namespace glass::bench {
 
-enum class Shading { unlit, gouraud_textured, phong_textured, normal_mapped, phong, hello_texture };
+enum class Shading { unlit, gouraud_textured, phong_textured, normal_mapped, phong, hello_texture, student };
 
 struct StandardScene {
   std::string name;  // as the benchmark and the comparison print it, e.g. "SpherePhongTrilinear"
@@ -47,7 +49,7 @@ struct StandardScene {
 
 // The scene names, in the order the comparison prints them:
 //   SphereFlat, SphereGouraudTexture, SpherePhongTrilinear, SphereNormalMapped,
-//   QuadFlat, QuadPhong, Sphere400kPhong, HelloTextureCube.
+//   QuadFlat, QuadPhong, Sphere400kPhong, HelloTextureCube, SphereStudent.
 std::vector<std::string> standard_scene_names();
 
 // Builds scene `name` at width x height (1920x1080 is the standard size; the agreement test

@@ -69,15 +69,16 @@ TEST(Counters, WithoutLightsNoLightingIsEvaluated) {
 }
 
 TEST(Counters, LightingIsEvaluatedOncePerLightWhereTheModelLights) {
-  // Per fragment for flat and Phong (flat lights every fragment with the same inputs), per
-  // vertex for Gouraud, never for unlit.
+  // Per fragment for Phong, per vertex for Gouraud and flat (flat lights each vertex once in the
+  // vertex stage and its fragments take the provoking vertex's colour), never for unlit.
   for (int points : {1, 2}) {
     for (int directionals : {0, 1}) {
       const std::uint64_t lights = std::uint64_t(points + directionals);
       const RenderResult phong = render(one_object(ShadingModel::phong, points, directionals));
       EXPECT_EQ(phong.counters.lighting_evaluations, lights * phong.stats.fragments_shaded);
       const RenderResult flat = render(one_object(ShadingModel::flat, points, directionals));
-      EXPECT_EQ(flat.counters.lighting_evaluations, lights * flat.stats.fragments_shaded);
+      EXPECT_EQ(flat.counters.lighting_evaluations, lights * flat.stats.vertices_shaded);
+      EXPECT_GT(flat.stats.fragments_shaded, flat.stats.vertices_shaded);  // so the two counts differ
       const RenderResult gouraud = render(one_object(ShadingModel::gouraud, points, directionals));
       EXPECT_EQ(gouraud.counters.lighting_evaluations, lights * gouraud.stats.vertices_shaded);
       EXPECT_EQ(render(one_object(ShadingModel::unlit, points, directionals)).counters.lighting_evaluations, 0u);

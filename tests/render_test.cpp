@@ -77,8 +77,14 @@ TEST(Render, PhongVariantEqualsPhongShaderBitForBit) {
 }
 
 TEST(Render, FlatVariantEqualsPhongShaderDrawnFlatBitForBit) {
+  // Flat is lit once per vertex now (FlatShader, the scene's flat variant), and still gives
+  // exactly what lighting every fragment with the provoking vertex's inputs gave.
   const Scene scene = sphere_scene(ShadingModel::flat);
-  EXPECT_TRUE(same_pixels(render(scene).image, draw_by_hand(scene, FlatShader{}, Interpolation::flat)));
+  const Image phong_drawn_flat = draw_by_hand(scene, PhongShader{}, Interpolation::flat);
+  ASSERT_TRUE(any_lit_pixel(phong_drawn_flat));
+  EXPECT_TRUE(same_pixels(render(scene).image, phong_drawn_flat));
+  EXPECT_TRUE(same_pixels(draw_by_hand(scene, FlatShader{}), phong_drawn_flat));  // any interpolation mode
+  EXPECT_TRUE(same_pixels(draw_by_hand(scene, FlatShader{}, Interpolation::flat), phong_drawn_flat));
 }
 
 TEST(Render, GouraudVariantEqualsGouraudShaderBitForBit) {

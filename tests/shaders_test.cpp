@@ -117,6 +117,22 @@ TEST(GouraudShader, MissesAHighlightInsideATriangleThatPhongCatches) {
   EXPECT_LT(gouraud_max, 0.5f);
 }
 
+// Lit once: in the vertex stage, one evaluation per light and vertex shaded, none per fragment.
+TEST(FlatShader, LightsEachVertexOnceAndNoFragment) {
+  const glass::Mesh sphere = glass::make_uv_sphere(24, 12);
+  glass::Lights lights;
+  lights.ambient = vec3(0.1f), lights.points = {{.position = vec3(2, 2, 3)}, {.position = vec3(-2, 1, 3)}};
+  const glass::Camera camera{.eye = vec3(0, 0.5f, 4), .target = vec3(0), .fov_y_degrees = 40};
+  glass::FlatShader shader;
+  shader.view_projection = camera.view_projection(1.0f), shader.lights = &lights, shader.eye = camera.eye;
+  glass::RenderTarget target(96, 96);
+  const glass::SimulationCounters before = glass::counters();
+  const glass::DrawStats stats = glass::draw(target, sphere, shader, {.cull = glass::Cull::back, .threads = 1});
+  const glass::SimulationCounters added = glass::counters() - before;
+  EXPECT_GT(stats.fragments_shaded, stats.vertices_shaded);
+  EXPECT_EQ(added.lighting_evaluations, 2 * stats.vertices_shaded);
+}
+
 // A sphere's triangles, one at a time: vertices with different normals and positions.
 TEST(FlatShader, EachTriangleIsConstantAndLitAsAtItsFirstVertex) {
   const glass::Mesh sphere = glass::make_uv_sphere(12, 6);

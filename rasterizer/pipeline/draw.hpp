@@ -182,7 +182,9 @@ DrawStats draw(RenderTarget& target, std::span<const Vertex> vertices, std::span
   const std::size_t triangle_count = indices.size() / 3;
   DrawStats stats;
 
-  const auto shaded = run_vertex_stage(vertices, shader, threads);  // vertex stage
+  // vertex stage, into memory kept from this thread's last draw with these varyings (tiles.hpp)
+  auto& shaded = kept_for_next_draw<std::vector<VertexOut<V>>>();
+  run_vertex_stage(vertices, shader, threads, shaded);
   stats.vertices_shaded = shaded.size();
   const auto set_up = [&](std::size_t i, DrawStats& s, auto&& emit) {  // assemble, clip, set up
     set_up_primitive(shaded, indices, i, planes, viewport, options.cull, options.subpixel_bits, s, emit);

@@ -25,7 +25,9 @@ class RenderTarget {
   Rect rect() const { return {0, 0, width(), height()}; }
   bool has_depth() const { return !depth_.empty(); }
 
-  void clear(vec4 color = vec4(0, 0, 0, 1), float depth = 1.0f);
+  // Every pixel to `color`, every depth to `depth`, on `threads` threads (0: as DrawOptions::threads
+  // 0, GLASS_THREADS or every core; 1: the calling thread only).
+  void clear(vec4 color = vec4(0, 0, 0, 1), float depth = 1.0f, int threads = 0);
 
   vec4& color(int x, int y) { return color_.at(x, y); }
   const vec4& color(int x, int y) const { return color_.at(x, y); }

@@ -5,7 +5,6 @@
 #include <atomic>
 #include <condition_variable>
 #include <cstdlib>
-#include <deque>
 #include <exception>
 #include <mutex>
 #include <thread>
@@ -38,7 +37,7 @@ namespace {
 
 struct Job {
   std::size_t count = 0;
-  const std::function<void(std::size_t)>* body = nullptr;
+  const IndexBody* body = nullptr;
   int helpers_wanted = 0;
   int helpers_joined = 0;  // guarded by Pool::mutex, as are the members below
   int helpers_running = 0;
@@ -55,7 +54,7 @@ class Pool {
     return pool;
   }
 
-  void run(std::size_t count, int threads, const std::function<void(std::size_t)>& body) {
+  void run(std::size_t count, int threads, const IndexBody& body) {
     Job job;
     job.count = count;
     job.body = &body;
@@ -63,7 +62,8 @@ class Pool {
     {
       std::lock_guard lock(mutex_);
       while (int(workers_.size()) < job.helpers_wanted) workers_.emplace_back([this] { work(); });
-      jobs_.push_back(&job);
+      if (jobs_.size() == jobs_.capacity()) jobs_.reserve(std::max<std::size_t>(16, 2 * jobs_.size()));
+      jobs_.push_back(&job);  // no allocation once 16 callers' jobs have fitted
     }
     wake_.notify_all();
     work_on(job);  // the calling thread takes indices too; its counters count where they are
@@ -90,7 +90,7 @@ class Pool {
       wake_.wait(lock, [&] { return stopping_ || !jobs_.empty(); });
       if (stopping_) return;
       Job& job = *jobs_.front();
-      if (++job.helpers_joined >= job.helpers_wanted) jobs_.pop_front();
+      if (++job.helpers_joined >= job.helpers_wanted) jobs_.erase(jobs_.begin());
       ++job.helpers_running;
       lock.unlock();
       const SimulationCounters before = counters();
@@ -118,14 +118,14 @@ class Pool {
 
   std::mutex mutex_;
   std::condition_variable wake_, done_;
-  std::deque<Job*> jobs_;
+  std::vector<Job*> jobs_;  // oldest first; a vector keeps its memory (a deque frees and allocates blocks)
   std::vector<std::thread> workers_;
   bool stopping_ = false;
 };
 
 }  // namespace
 
-void parallel_for(std::size_t count, int threads, const std::function<void(std::size_t)>& body) {
+void parallel_for(std::size_t count, int threads, IndexBody body) {
   if (threads <= 1 || count <= 1) {
     for (std::size_t i = 0; i < count; ++i) body(i);
     return;

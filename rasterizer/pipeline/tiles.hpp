@@ -22,8 +22,9 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <functional>
+#include <memory>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "../error.hpp"
@@ -43,12 +44,31 @@ inline constexpr std::size_t kChunkTriangles = 2048;                  // input t
 // the machine's cores. Throws glass::Error for a request outside 0..kMaxThreads.
 int resolve_threads(int requested);
 
+// A reference to a callable `void(std::size_t)`, for parallel_for: a pointer to the callable and
+// one to a function that calls it. Unlike std::function it never allocates (a lambda capturing
+// more than two references would: one allocation per parallel_for, every draw), and it does not
+// own the callable, which must outlive it (parallel_for returns before its argument dies).
+class IndexBody {
+ public:
+  template <class F>
+    requires(!std::is_same_v<std::remove_cvref_t<F>, IndexBody> && std::is_invocable_v<F&, std::size_t>)
+  IndexBody(F&& f)  // NOLINT: converts implicitly, as std::function does
+      : object_(const_cast<void*>(static_cast<const void*>(std::addressof(f)))),
+        call_([](void* object, std::size_t i) { (*static_cast<std::remove_reference_t<F>*>(object))(i); }) {}
+  void operator()(std::size_t i) const { call_(object_, i); }
+
+ private:
+  void* object_;
+  void (*call_)(void*, std::size_t);
+};
+
 // Runs body(i) for every i in [0, count), on up to `threads` threads, the calling thread one
 // of them, and returns when all have run. Which thread runs which i is not fixed, so body's
 // effects must not depend on it. Counters the body adds on other threads are added to the
 // calling thread's counters(). If a body throws, indices not yet started are skipped and an
 // exception thrown is rethrown here. threads <= 1: a plain loop on the calling thread.
-void parallel_for(std::size_t count, int threads, const std::function<void(std::size_t)>& body);
+// Allocates nothing once the pool has its threads.
+void parallel_for(std::size_t count, int threads, IndexBody body);
 
 inline void check_tile_size(int tile_size) {
   if (tile_size < kMinTileSize || tile_size > kMaxViewportSize)
@@ -111,6 +131,36 @@ inline void check_tile_count(const TileGrid& grid) {
               " tiles, more than " + std::to_string(kMaxTiles) + ": use a tile_size of at least " + std::to_string(enough));
 }
 
+// Memory a draw keeps for the next one on the same thread (DESIGN.md: a frame allocates nothing
+// after the first). Grown to the largest draw seen, never shrunk: a first touch of a page costs
+// about 10 µs on these machines, so freeing and re-faulting the bins every frame cost more than
+// binning itself. One per calling thread and type: helper threads work in the caller's.
+template <class T>
+T& kept_for_next_draw() {
+  static thread_local T kept;
+  return kept;
+}
+
+// Resizes `v` to n elements without giving back what it holds beyond them: std::vector's
+// resize only allocates when n passes the capacity (and a smaller n frees nothing for
+// trivially destructible elements; for inner vectors it would, hence keep_at_least below).
+template <class T>
+void keep_at_least(std::vector<T>& v, std::size_t n) {
+  if (v.size() < n) v.resize(n);
+}
+
+// The bins of steps 2 and 3, kept between draws (kept_for_next_draw).
+template <int N>
+struct TileBins {
+  struct Chunk {
+    std::vector<SetUpTriangle<N>> triangles;
+    std::vector<std::vector<std::uint32_t>> bins;  // per tile: indices into `triangles`, in order
+    DrawStats stats;
+  };
+  std::vector<Chunk> chunks;  // the first chunks_per_batch are in use, each with grid.count() bins
+  std::vector<DrawStats> tile_stats;
+};
+
 // Steps 2 and 3 above for `triangle_count` input triangles.
 //   set_up(i, stats, emit): assembles, clips and sets up input triangle i, calling
 //     emit(const Triangle<N>&, fan, clipped) for each triangle to rasterize;
@@ -119,23 +169,24 @@ inline void check_tile_count(const TileGrid& grid) {
 template <int N, class SetUp, class Rasterize>
 DrawStats draw_tiled(std::size_t triangle_count, const TileGrid& grid, int threads, SetUp&& set_up,
                      Rasterize&& rasterize) {
-  struct Chunk {
-    std::vector<SetUpTriangle<N>> triangles;
-    std::vector<std::vector<std::uint32_t>> bins;  // per tile: indices into `triangles`, in order
-    DrawStats stats;
-  };
+  TileBins<N>& kept = kept_for_next_draw<TileBins<N>>();
   const std::size_t chunks_per_batch = (std::min(triangle_count, kBatchTriangles) + kChunkTriangles - 1) / kChunkTriangles;
-  std::vector<Chunk> chunks(chunks_per_batch);
-  for (Chunk& c : chunks) c.bins.resize(grid.count());
-  std::vector<DrawStats> tile_stats(grid.count());
+  keep_at_least(kept.chunks, chunks_per_batch);
+  for (std::size_t c = 0; c < chunks_per_batch; ++c) {
+    keep_at_least(kept.chunks[c].bins, grid.count());
+    kept.chunks[c].stats = {};
+  }
+  kept.tile_stats.assign(grid.count(), DrawStats{});
+  auto& chunks = kept.chunks;
+  auto& tile_stats = kept.tile_stats;
 
   for (std::size_t batch = 0; batch < triangle_count; batch += kBatchTriangles) {
     const std::size_t batch_end = std::min(triangle_count, batch + kBatchTriangles);
     const std::size_t used_chunks = (batch_end - batch + kChunkTriangles - 1) / kChunkTriangles;
     parallel_for(used_chunks, threads, [&](std::size_t c) {  // assemble, clip, set up, bin
-      Chunk& chunk = chunks[c];
+      auto& chunk = chunks[c];
       chunk.triangles.clear();
-      for (auto& bin : chunk.bins) bin.clear();
+      for (std::size_t tile = 0; tile < grid.count(); ++tile) chunk.bins[tile].clear();
       const std::size_t begin = batch + c * kChunkTriangles, end = std::min(batch_end, begin + kChunkTriangles);
       DrawStats stats;  // counted here and added once: neighbouring chunks' stats share cache lines
       for (std::size_t i = begin; i < end; ++i)
@@ -155,7 +206,7 @@ DrawStats draw_tiled(std::size_t triangle_count, const TileGrid& grid, int threa
     });
   }
   DrawStats stats;
-  for (const Chunk& c : chunks) stats += c.stats;
+  for (std::size_t c = 0; c < chunks_per_batch; ++c) stats += chunks[c].stats;
   for (const DrawStats& s : tile_stats) stats += s;
   return stats;
 }

@@ -13,14 +13,23 @@ namespace glass {
 
 inline constexpr std::size_t kVertexChunk = 4096;  // vertices one thread shades at a time
 
+// Shades every vertex into `out`, resized to vertices.size(): a vector kept from an earlier
+// draw with that capacity is reused without allocating (draw() keeps one per thread).
 template <class Shader, class Vertex>
-std::vector<VertexOut<varyings_of<Shader>>> run_vertex_stage(std::span<const Vertex> vertices, const Shader& shader,
-                                                             int threads = 1) {
-  std::vector<VertexOut<varyings_of<Shader>>> out(vertices.size());
+void run_vertex_stage(std::span<const Vertex> vertices, const Shader& shader, int threads,
+                      std::vector<VertexOut<varyings_of<Shader>>>& out) {
+  out.resize(vertices.size());
   parallel_for((vertices.size() + kVertexChunk - 1) / kVertexChunk, threads, [&](std::size_t chunk) {
     const std::size_t end = std::min(vertices.size(), (chunk + 1) * kVertexChunk);
     for (std::size_t i = chunk * kVertexChunk; i < end; ++i) out[i] = shader.vertex(vertices[i]);
   });
+}
+
+template <class Shader, class Vertex>
+std::vector<VertexOut<varyings_of<Shader>>> run_vertex_stage(std::span<const Vertex> vertices, const Shader& shader,
+                                                             int threads = 1) {
+  std::vector<VertexOut<varyings_of<Shader>>> out;
+  run_vertex_stage(vertices, shader, threads, out);
   return out;
 }
 

@@ -11,10 +11,11 @@
 //   directional_lights   the loop over directional lights
 //
 // Each variant computes what the matching hand-written shader computes, operation for
-// operation, so their images are the same bit for bit (tests/render_test.cpp): flat and
-// Phong as PhongShader (flat with the provoking vertex's position and normal, as
-// Interpolation::flat gives it), Gouraud as GouraudShader, normal_mapped as
-// WorldSpaceNormalMapShader, each lit by shade()'s sum in shade()'s order.
+// operation, so their images are the same bit for bit (tests/render_test.cpp): Phong as
+// PhongShader, flat as FlatShader (lit once per vertex, the provoking vertex's colour for the
+// whole triangle), Gouraud as GouraudShader, normal_mapped as WorldSpaceNormalMapShader, each
+// lit by shade()'s sum in shade()'s order. Textured flat and Gouraud split the light into the
+// diffuse weighting the texel multiplies and the specular light added to it.
 #pragma once
 
 #include <optional>
@@ -90,7 +91,7 @@ constexpr auto pick() {
   if constexpr (F.model == ShadingModel::unlit) {
     if constexpr (F.textured) return Uv{};
     else return None{};
-  } else if constexpr (F.model == ShadingModel::gouraud) {
+  } else if constexpr (F.model == ShadingModel::gouraud || F.model == ShadingModel::flat) {
     if constexpr (!F.textured) return Color{};
     else if constexpr (F.specular) return Light{};
     else return DiffuseLight{};
@@ -177,7 +178,8 @@ struct SceneShader {
     if constexpr (F.model == ShadingModel::unlit) {
       if constexpr (F.textured) return {clip, {in.uv}};
       else return {clip, {}};
-    } else if constexpr (F.model == ShadingModel::gouraud) {
+    } else if constexpr (F.model == ShadingModel::gouraud || F.model == ShadingModel::flat) {
+      // Flat is lit here too, once per vertex; its fragments take the provoking vertex's light.
       const vec3 n = safe_normalize(normals * in.normal);
       if constexpr (!F.textured) {
         return {clip, {light(material, vec3(world), n)}};
@@ -236,14 +238,21 @@ struct SceneShader {
       } else {
         return vec4(material.diffuse, 1.0f);
       }
-    } else if constexpr (F.model == ShadingModel::gouraud) {
+    } else if constexpr (F.model == ShadingModel::gouraud || F.model == ShadingModel::flat) {
+      // Flat: the light of the provoking vertex (GLSL `flat`), lit once in the vertex stage; the
+      // uv interpolated. Gouraud: the light interpolated.
+      const Varyings lit = [&] {
+        if constexpr (F.model == ShadingModel::flat) return f.flat();
+        else return in;
+      }();
       if constexpr (!F.textured) {
-        return vec4(in.color, 1.0f);
+        if constexpr (F.model == ShadingModel::flat) trace("lit colour (the provoking vertex's)", lit.color);
+        return vec4(lit.color, 1.0f);
       } else {
         const vec4 texel = texture_grad(base_color, in.uv, f.dFdx().uv, f.dFdy().uv);
         trace("base_color", texel);
-        vec3 c = material.diffuse * vec3(texel) * in.diffuse_light;
-        if constexpr (F.specular) c += in.specular_light;
+        vec3 c = material.diffuse * vec3(texel) * lit.diffuse_light;
+        if constexpr (F.specular) c += lit.specular_light;
         return vec4(c, 1.0f);
       }
     } else if constexpr (F.model == ShadingModel::normal_mapped) {
@@ -262,12 +271,7 @@ struct SceneShader {
       }
       return vec4(light(m, in.world_position, n, &tbn), 1.0f);
     } else {
-      // Flat: the provoking vertex's position and normal (GLSL `flat`), the uv interpolated.
-      const Varyings at = [&] {
-        if constexpr (F.model == ShadingModel::flat) return f.flat();
-        else return in;
-      }();
-      const vec3 n = safe_normalize(at.normal);
+      const vec3 n = safe_normalize(in.normal);
       trace("n", n);
       Material m = material;
       if constexpr (F.textured) {
@@ -275,7 +279,7 @@ struct SceneShader {
         trace("base_color", texel);
         m.diffuse *= vec3(texel);
       }
-      return vec4(light(m, at.world_position, n), 1.0f);
+      return vec4(light(m, in.world_position, n), 1.0f);
     }
   }
 };

@@ -1,15 +1,42 @@
-// Flat shading: the whole triangle lit as at its first vertex, with that vertex's normal.
-//
-// It is Phong's shader unchanged: the difference is in the pipeline, not the shader. Draw
-// it with DrawOptions{.interpolation = Interpolation::flat} and every fragment receives the
-// provoking (first) vertex's position and normal, so the per-fragment lighting is the same
-// over the whole triangle.
+// Flat shading: the whole triangle lit as at its first (provoking) vertex, with that vertex's
+// normal, and lit once: the vertex stage lights every vertex (as Gouraud's does) and each
+// fragment takes the provoking vertex's colour (f.flat(), GLSL's `flat` qualifier), so the
+// lighting is evaluated once per vertex shaded, not once per fragment with the same inputs.
+// The colour is the one PhongShader computes for a fragment drawn with Interpolation::flat
+// (the same shade() of the same position and normal), bit for bit; it needs no DrawOptions:
+// f.flat() is the provoking vertex's whatever the interpolation mode.
 #pragma once
 
-#include "phong.hpp"
+#include <optional>
+
+#include "../../geometry/mesh.hpp"
+#include "../../pipeline/shader.hpp"
+#include "../../pipeline/trace.hpp"
+#include "../camera.hpp"
+#include "../reflectance.hpp"
 
 namespace glass {
 
-using FlatShader = PhongShader;
+struct FlatShader {
+  struct Varyings {
+    vec3 color;  // the vertex's lit colour; only the provoking vertex's is used
+  };
+  mat4 model{1}, view_projection{1};
+  mat3 normals{1};  // normal_matrix(model)
+  const Lights* lights = nullptr;
+  Material material;
+  vec3 eye{0, 0, 3};
+
+  VertexOut<Varyings> vertex(const MeshVertex& in) const {
+    const vec4 world = model * vec4(in.position, 1.0f);
+    const vec3 n = safe_normalize(normals * in.normal);
+    return {view_projection * world, {shade(*lights, material, vec3(world), n, eye)}};
+  }
+  std::optional<vec4> fragment(const Fragment<Varyings>& f) const {
+    const vec3 lit = f.flat().color;
+    trace("lit colour (the provoking vertex's, from the vertex stage)", lit);
+    return vec4(lit, 1.0f);
+  }
+};
 
 }  // namespace glass
