@@ -10,6 +10,12 @@ target_link_libraries(glass_benchmarks PRIVATE glass::glass glass_flags benchmar
 target_include_directories(glass_benchmarks PRIVATE ${PROJECT_SOURCE_DIR}/examples)
 target_compile_definitions(glass_benchmarks PRIVATE GLASS_IMAGES_DIR="${PROJECT_SOURCE_DIR}/images")
 
+# How a frame's cost grows with triangles and with pixels, the student scene (cost_growth.cpp).
+add_executable(cost_growth cost_growth.cpp standard_scenes.cpp)
+target_link_libraries(cost_growth PRIVATE glass::glass glass_flags)
+target_include_directories(cost_growth PRIVATE ${PROJECT_SOURCE_DIR}/examples ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(cost_growth PRIVATE GLASS_IMAGES_DIR="${PROJECT_SOURCE_DIR}/images")
+
 # Peak resident memory of one big draw (scripts/peak_memory.sh runs it for 400k and 4M triangles).
 add_executable(glass_peak_memory peak_memory.cpp)
 target_link_libraries(glass_peak_memory PRIVATE glass::glass glass_flags)

@@ -12,6 +12,7 @@
 #include "counters.hpp"
 #include "debug_break.hpp"
 #include "depth.hpp"
+#include "inline.hpp"
 #include "interpolate.hpp"
 #include "options.hpp"
 #include "rasterize_halfspace.hpp"
@@ -24,18 +25,6 @@
 #include "trace.hpp"
 #include "trace_record.hpp"
 #include "vertex_stage.hpp"
-
-// The per-fragment path (process_fragment and the rasterizer's call into it) inlined into
-// the rasterizer's pixel loop in optimised builds: the edge values and the shader's colour then
-// stay in registers instead of being stored in pieces and reloaded whole (a store-forwarding
-// stall per fragment, most of the time of a flat-shaded fragment). Inlining changes no
-// arithmetic (-ffp-contract=off). Unoptimised builds keep the calls, so a debugger sees
-// process_fragment as its own frame (the gdb recipe's glass-fragment).
-#if defined(__OPTIMIZE__) && defined(__GNUC__)
-#define GLASS_INLINE_FRAGMENT __attribute__((always_inline))
-#else
-#define GLASS_INLINE_FRAGMENT
-#endif
 
 namespace glass {
 

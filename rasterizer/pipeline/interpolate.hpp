@@ -15,6 +15,7 @@
 #include <array>
 #include <cmath>
 
+#include "inline.hpp"
 #include "options.hpp"
 #include "rasterize_halfspace.hpp"
 #include "setup.hpp"
@@ -22,18 +23,18 @@
 namespace glass {
 
 template <int N>
-vec3 screen_barycentrics(const Triangle<N>& t, const EdgeValues& e) {
+GLASS_INLINE_FRAGMENT inline vec3 screen_barycentrics(const Triangle<N>& t, const EdgeValues& e) {
   return vec3(float(e[0]), float(e[1]), float(e[2])) * t.inv_area2;
 }
 
 template <int N>
-float interpolate_depth(const Triangle<N>& t, const vec3& lambda) {
+GLASS_INLINE_FRAGMENT inline float interpolate_depth(const Triangle<N>& t, const vec3& lambda) {
   return std::clamp(t.z[0] + lambda[1] * t.z_deltas[0] + lambda[2] * t.z_deltas[1], 0.0f, 1.0f);
 }
 
 // The weights the varyings are blended with (unused for flat interpolation).
 template <int N>
-vec3 varying_weights(const Triangle<N>& t, const vec3& lambda, Interpolation mode) {
+GLASS_INLINE_FRAGMENT inline vec3 varying_weights(const Triangle<N>& t, const vec3& lambda, Interpolation mode) {
   if (mode != Interpolation::perspective) return lambda;
   const vec3 r(lambda[0] * t.q[0], lambda[1] * t.q[1], lambda[2] * t.q[2]);
   const float inv = 1.0f / (r[0] + r[1] + r[2]);
@@ -46,7 +47,7 @@ vec3 varying_weights(const Triangle<N>& t, const vec3& lambda, Interpolation mod
 }
 
 template <int N>
-Floats<N> interpolate_varyings(const Triangle<N>& t, const vec3& mu, Interpolation mode) {
+GLASS_INLINE_FRAGMENT inline Floats<N> interpolate_varyings(const Triangle<N>& t, const vec3& mu, Interpolation mode) {
   if (mode == Interpolation::flat) return t.provoking;
   Floats<N> out;
   for (int k = 0; k < N; ++k) out[k] = t.varyings[0][k] + mu[1] * t.varying_deltas[0][k] + mu[2] * t.varying_deltas[1][k];

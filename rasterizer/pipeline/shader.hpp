@@ -83,7 +83,7 @@ struct Fragment {
 };
 
 template <class V>
-Fragment<V> make_fragment(const Triangle<varying_count<V>>& t, int x, int y, float depth, const vec3& lambda,
+GLASS_INLINE_FRAGMENT inline Fragment<V> make_fragment(const Triangle<varying_count<V>>& t, int x, int y, float depth, const vec3& lambda,
                           Interpolation mode, std::uint32_t primitive_id = 0) {
   const vec3 mu = varying_weights(t, lambda, mode);
   return Fragment<V>{{x, y},  {float(x) + 0.5f, float(y) + 0.5f}, depth, t.front_facing,

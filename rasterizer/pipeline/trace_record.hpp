@@ -2,6 +2,8 @@
 // so none of this runs, and nothing here changes a value, in an untraced draw.
 #pragma once
 
+#include "inline.hpp"
+
 #include <array>
 #include <optional>
 #include <utility>
@@ -92,7 +94,7 @@ void trace_varyings(FragmentTrace& f, const Fragment<V>& fragment) {
 
 // The fragment shader, with trace() calls recorded into `trace` when it is set.
 template <class Shader, class V>
-std::optional<vec4> shade_fragment(const Shader& shader, const Fragment<V>& fragment, FragmentTrace* trace) {
+GLASS_INLINE_FRAGMENT inline std::optional<vec4> shade_fragment(const Shader& shader, const Fragment<V>& fragment, FragmentTrace* trace) {
   if (!trace) [[likely]]
     return shader.fragment(fragment);
   detail::active_fragment_trace = trace;

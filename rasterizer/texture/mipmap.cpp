@@ -5,12 +5,6 @@
 
 namespace glass {
 
-int mip_level_count(int width, int height) {
-  int levels = 1;
-  for (int size = std::max(width, height); size > 1; size /= 2) ++levels;
-  return levels;
-}
-
 namespace {
 
 // The weights of source texels s in [first, first + count) for destination texel d when

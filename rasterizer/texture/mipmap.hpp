@@ -2,6 +2,8 @@
 // (Williams, "Pyramidal parametrics", 1983).
 #pragma once
 
+#include <algorithm>
+
 #include <vector>
 
 #include "../math.hpp"
@@ -18,8 +20,13 @@ struct MipLevel {
 // The size of the level below: floor(size / 2), at least 1 (GL 4.6, equation 8.24).
 inline int next_mip_size(int size) { return size > 1 ? size / 2 : 1; }
 
-// The number of levels down to 1x1: floor(log2(max(width, height))) + 1.
-int mip_level_count(int width, int height);
+// The number of levels down to 1x1: floor(log2(max(width, height))) + 1 (inline: trilinear
+// sampling asks for it every sample).
+inline int mip_level_count(int width, int height) {
+  int levels = 1;
+  for (int size = std::max(width, height); size > 1; size /= 2) ++levels;
+  return levels;
+}
 
 // The next level, box-filtered in linear colour. Each destination texel averages the
 // source area it covers exactly, weighting partly covered source texels by the part

@@ -45,17 +45,23 @@ float footprint_texels(const Texture& t, vec2 duv_dx, vec2 duv_dy);
 // non-finite footprint selects the coarsest level, a zero one the base level.
 float texture_lod(const Texture& t, const SamplerState& s, vec2 duv_dx, vec2 duv_dy);
 
-vec4 texture(const Sampler2D& sampler, vec2 uv);
+inline vec4 texture(const Sampler2D& sampler, vec2 uv);
 inline vec4 texture2D(const Sampler2D& sampler, vec2 uv) { return texture(sampler, uv); }
-vec4 texture_lod(const Sampler2D& sampler, vec2 uv, float lod);  // GLSL textureLod
-vec4 texture_grad(const Sampler2D& sampler, vec2 uv, vec2 duv_dx, vec2 duv_dy);
+inline vec4 texture_lod(const Sampler2D& sampler, vec2 uv, float lod);  // GLSL textureLod
+inline vec4 texture_grad(const Sampler2D& sampler, vec2 uv, vec2 duv_dx, vec2 duv_dy);
 
 // The pieces, for tests and for students.
 // Wraps integer texel index i into [0, size), or −1 for "outside" under clamp_to_border.
 int wrap_index(int i, int size, Wrap wrap);
 vec4 sample_nearest(const MipLevel& level, vec2 uv, const SamplerState& s);
-vec4 sample_bilinear(const MipLevel& level, vec2 uv, const SamplerState& s);
+inline vec4 sample_bilinear(const MipLevel& level, vec2 uv, const SamplerState& s);
 vec4 sample_nearest(const Texture& t, vec2 uv, Wrap wrap_u, Wrap wrap_v);
 vec4 sample_bilinear(const Texture& t, vec2 uv, Wrap wrap_u, Wrap wrap_v);
 
 }  // namespace glass
+
+// The definitions of the functions above that a shader calls per fragment are in
+// sampler_inline.hpp, so that their common path (bilinear or trilinear, a footprint inside the
+// level) inlines into the shader; what is rare (wrapping at an edge, anisotropy, traces) is
+// in sampler.cpp.
+#include "sampler_inline.hpp"

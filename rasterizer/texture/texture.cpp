@@ -19,8 +19,7 @@ Texture::Texture(const Image& picture) : Texture() {
   state_->levels.reserve(std::size_t(level_count()));
 }
 
-const MipLevel& Texture::level(int n) const {
-  if (n <= 0) return base();
+const MipLevel& Texture::build_and_get_level(int n) const {
   std::call_once(state_->built, [this] {
     std::vector<MipLevel>& levels = state_->levels;
     for (int k = 1; k < level_count(); ++k) levels.push_back(downsample(levels.back()));

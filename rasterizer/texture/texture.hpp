@@ -32,10 +32,17 @@ class Texture {
   int level_count() const { return mip_level_count(width(), height()); }
   // Level `n`, clamped to the chain. The first call for a level above 0 builds the whole
   // chain (thread-safe); a texture never sampled with mipmaps never builds one.
-  const MipLevel& level(int n) const;
+  // Inline for the sampler's hot path: once the chain is built, two loads and a compare.
+  const MipLevel& level(int n) const {
+    if (n <= 0) return base();
+    if (state_->ready.load(std::memory_order_acquire)) [[likely]]
+      return state_->levels[std::size_t(std::min(n, int(state_->levels.size()) - 1))];
+    return build_and_get_level(n);
+  }
   bool mipmaps_built() const;
 
  private:
+  const MipLevel& build_and_get_level(int n) const;
   const MipLevel& base() const { return state_->levels[0]; }
   struct State {
     std::vector<MipLevel> levels;  // [0] always; the rest once built
