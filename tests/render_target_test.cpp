@@ -1,4 +1,5 @@
 // rasterizer/pipeline/render_target: sizes, clearing, saving whole files or none.
+#include <cstring>
 #include "test_util.hpp"
 
 namespace {
@@ -26,6 +27,27 @@ TEST(RenderTarget, ClearSetsColourAndDepth) {
   EXPECT_EQ(t.depth(2, 1), 0.5f);
   EXPECT_TRUE(t.has_depth());
   EXPECT_FALSE(glass::RenderTarget(3, 2, {.depth = false}).has_depth());
+}
+
+// The clear runs in 65,536-pixel bands on the pool, with streaming stores: every pixel of a
+// target larger than a band and not a multiple of it, at 1 and 2 threads, with and without depth.
+TEST(RenderTarget, ClearReachesEveryPixelAtAnyThreadCount) {
+  for (int threads : {1, 2}) {
+    for (bool depth : {true, false}) {
+      glass::RenderTarget t(517, 263, {.depth = depth});  // 135,971 pixels: two bands and a part
+      for (int y = 0; y < t.height(); ++y)
+        for (int x = 0; x < t.width(); ++x) t.color(x, y) = vec4(9);
+      const vec4 c(0.125f, -0.0f, 3.5f, 0.75f);
+      t.clear(c, 0.25f, threads);
+      int wrong = 0;
+      for (int y = 0; y < t.height(); ++y)
+        for (int x = 0; x < t.width(); ++x) {
+          wrong += std::memcmp(&t.color(x, y), &c, sizeof c) != 0;  // bits: -0 stays -0
+          if (depth) wrong += t.depth(x, y) != 0.25f;
+        }
+      EXPECT_EQ(wrong, 0) << threads << " thread(s), depth " << depth;
+    }
+  }
 }
 
 TEST(RenderTarget, PngIsSrgbEncodedWithLinearAlpha) {

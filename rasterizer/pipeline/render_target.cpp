@@ -2,7 +2,12 @@
 
 #include "counters.hpp"
 
+#include <cstdint>
 #include <string>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "../error.hpp"
 #include "setup.hpp"
@@ -25,16 +30,37 @@ RenderTarget::RenderTarget(int width, int height, TargetOptions options) {
   }
 }
 
-// On every core (DrawOptions::threads' default: GLASS_THREADS or all), in bands of rows: a
-// 1080p clear writes 41 MB, a tenth of a flat frame's time on one thread. Each pixel gets the
-// same value whoever writes it.
+namespace {
+
+// Fills [begin, end) with copies of the 16 bytes at `value`, with non-temporal (streaming)
+// stores where the CPU has them and `begin` is 16-byte aligned: a store that misses the cache
+// then does not first read the line it overwrites. A 1080p clear is 41 MB, far beyond the
+// caches, and this VM fills it at about 6 GB/s with ordinary stores, 12-14 GB/s streaming
+// (a tenth to a fifth of a frame of the standard scenes at one thread, by perf). The values
+// stored are the same either way.
+void fill_16_bytes(float* begin, float* end, const float (&value)[4]) {
+#if defined(__SSE2__)
+  if (reinterpret_cast<std::uintptr_t>(begin) % 16 == 0) {
+    const __m128 v = _mm_loadu_ps(value);
+    for (; begin + 4 <= end; begin += 4) _mm_stream_ps(begin, v);
+    _mm_sfence();  // the streaming stores are seen before the draw's ordinary ones
+  }
+#endif
+  for (int k = 0; begin < end; ++begin, k = (k + 1) % 4) *begin = value[k];
+}
+
+}  // namespace
+
+// On every core (DrawOptions::threads' default: GLASS_THREADS or all), in bands of 64k pixels.
+// Each pixel gets the same value whoever writes it.
 void RenderTarget::clear(vec4 color, float depth, int threads) {
   constexpr std::size_t kBand = std::size_t{1} << 16;  // pixels a thread clears at a time
   const std::size_t pixels = color_.pixels.size();
+  const float c[4] = {color.r, color.g, color.b, color.a}, d[4] = {depth, depth, depth, depth};
   parallel_for((pixels + kBand - 1) / kBand, resolve_threads(threads), [&](std::size_t band) {
     const std::size_t begin = band * kBand, end = std::min(pixels, begin + kBand);
-    std::fill(color_.pixels.begin() + std::ptrdiff_t(begin), color_.pixels.begin() + std::ptrdiff_t(end), color);
-    if (!depth_.empty()) std::fill(depth_.begin() + std::ptrdiff_t(begin), depth_.begin() + std::ptrdiff_t(end), depth);
+    fill_16_bytes(&color_.pixels[begin].r, &color_.pixels[begin].r + 4 * (end - begin), c);
+    if (!depth_.empty()) fill_16_bytes(depth_.data() + begin, depth_.data() + end, d);
   });
 }
 
