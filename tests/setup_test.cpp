@@ -1,6 +1,9 @@
 // Triangle setup (rasterizer/pipeline/setup.hpp): the viewport transform and the snap to
 // 1/256 pixel, the y flip, facing and culling, zero-area rejection, the edge equations,
 // the candidate-pixel bounds, and the small integer helpers they rest on.
+#include <cmath>
+#include <limits>
+#include <cstring>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -71,6 +74,27 @@ TEST(Setup, SnapsToTheNearestSubpixel) {
     const std::int64_t expected = 100 * kScale + 37 + (fraction > 0.5 ? 1 : 0);
     EXPECT_TRUE(t.window[0][0] == expected || t.window[1][0] == expected || t.window[2][0] == expected)
         << t.window[0][0] << " " << t.window[1][0] << " " << t.window[2][0] << ", expected " << expected;
+  }
+}
+
+// The snap's inline rounding is std::nearbyint's, bit for bit: ties at every half-integer (to
+// even), signed zeros, both sides of 2^52, the guard band's range and beyond, NaN.
+TEST(Setup, RoundToNearestEvenIsNearbyint) {
+  const auto same = [](double v) {
+    const double a = glass::round_to_nearest_even(v), b = std::nearbyint(v);
+    return std::memcmp(&a, &b, sizeof a) == 0 || (std::isnan(a) && std::isnan(b));
+  };
+  for (double v : {0.0, -0.0, 0.5, -0.5, 1.5, -1.5, 2.5, 0.49999999999999994, 4503599627370495.5,
+                   4503599627370496.0, -4503599627370497.0, 1e300, -1e300, std::numeric_limits<double>::infinity(),
+                   std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::denorm_min()})
+    EXPECT_TRUE(same(v)) << v;
+  for (std::int64_t k = -4096; k <= 4096; ++k) ASSERT_TRUE(same(double(k) * 0.5)) << k;  // every tie near 0
+  std::mt19937 random(15);
+  std::uniform_real_distribution<double> x(-double(1 << 28), double(1 << 28));  // window coordinates · 256
+  for (int i = 0; i < 100000; ++i) {
+    const double v = x(random);
+    ASSERT_TRUE(same(v)) << v;
+    ASSERT_TRUE(same(std::floor(v) + 0.5)) << v;  // a tie
   }
 }
 

@@ -54,7 +54,8 @@ GLASS_INLINE_FRAGMENT inline void process_fragment(RenderTarget& target, const S
                                                   const EdgeValues& e, const DrawOptions& options, bool depth_test,
                                                   std::uint32_t primitive_id, DrawStats& stats, FragmentTrace* trace) {
   ++stats.fragments_generated;
-  const vec3 lambda = screen_barycentrics(t, e);
+  Fragment<varyings_of<Shader>> fragment;  // built in place (shader.hpp's fill_fragment says why)
+  const vec3& lambda = fragment.lambda_ = screen_barycentrics(t, e);
   const float depth = interpolate_depth(t, lambda);
   if (trace) [[unlikely]]
     trace_coverage(*trace, t, e, lambda, depth, depth_test ? std::optional<float>(target.depth(x, y)) : std::nullopt,
@@ -65,8 +66,7 @@ GLASS_INLINE_FRAGMENT inline void process_fragment(RenderTarget& target, const S
     return;
   }
   ++stats.fragments_depth_passed;
-  const Fragment<varyings_of<Shader>> fragment =
-      make_fragment<varyings_of<Shader>>(t, x, y, depth, lambda, options.interpolation, primitive_id);
+  fill_fragment(fragment, t, x, y, depth, options.interpolation, primitive_id);
   ++stats.fragments_shaded;
   if (trace) [[unlikely]]
     trace_varyings(*trace, fragment);
@@ -76,11 +76,14 @@ GLASS_INLINE_FRAGMENT inline void process_fragment(RenderTarget& target, const S
     ++stats.fragments_discarded;
     return;
   }
-  // Component by component: the colour was just stored in pieces (an optional<vec4> on the
-  // stack), and one 16-byte reload of it would wait for those stores (a store-forwarding stall
-  // that perf showed as most of a flat-shaded fragment's time).
+  // Component by component, through volatile loads the compiler may not merge: a shader that
+  // is not inlined stores its colour in pieces (an optional<vec4> returned in memory), and one
+  // 16-byte reload of it waits for those stores to retire (a store-forwarding stall). perf
+  // showed it as most of a flat-shaded fragment's time, and, once GCC had merged four plain
+  // component copies into one 16-byte load, as a third of a student shader's fragment.
+  const volatile float* shaded = &(*color)[0];
   vec4& out = target.color(x, y);
-  out.r = color->r, out.g = color->g, out.b = color->b, out.a = color->a;
+  out.r = shaded[0], out.g = shaded[1], out.b = shaded[2], out.a = shaded[3];
   if (depth_test && options.depth_write) target.depth(x, y) = depth;
   if (trace) [[unlikely]]
     trace->written = true;

@@ -82,12 +82,33 @@ struct Fragment {
   Interpolation mode_ = Interpolation::perspective;
 };
 
+// Fills fragment `f`, whose lambda_ (the screen barycentrics) is already set, for pixel (x, y)
+// of `t`: the perspective weights μ, then the varyings. In place, because the per-fragment path
+// builds its Fragment where the shader reads it: copying a Fragment assembled from float
+// stores with wider loads stalls on store forwarding, which perf showed as a third of a
+// student shader's fragment.
 template <class V>
-GLASS_INLINE_FRAGMENT inline Fragment<V> make_fragment(const Triangle<varying_count<V>>& t, int x, int y, float depth, const vec3& lambda,
-                          Interpolation mode, std::uint32_t primitive_id = 0) {
-  const vec3 mu = varying_weights(t, lambda, mode);
-  return Fragment<V>{{x, y},  {float(x) + 0.5f, float(y) + 0.5f}, depth, t.front_facing,
-                     from_floats<V>(interpolate_varyings(t, mu, mode)), primitive_id, &t, lambda, mu, mode};
+GLASS_INLINE_FRAGMENT inline void fill_fragment(Fragment<V>& f, const Triangle<varying_count<V>>& t, int x, int y,
+                                                float depth, Interpolation mode, std::uint32_t primitive_id) {
+  f.pixel = {x, y};
+  f.position = {float(x) + 0.5f, float(y) + 0.5f};
+  f.depth = depth;
+  f.front_facing = t.front_facing;
+  f.primitive_id = primitive_id;
+  f.triangle_ = &t;
+  f.mode_ = mode;
+  f.mu_ = varying_weights(t, f.lambda_, mode);
+  f.varyings = from_floats<V>(interpolate_varyings(t, f.mu_, mode));
+}
+
+template <class V>
+GLASS_INLINE_FRAGMENT inline Fragment<V> make_fragment(const Triangle<varying_count<V>>& t, int x, int y, float depth,
+                                                       const vec3& lambda, Interpolation mode,
+                                                       std::uint32_t primitive_id = 0) {
+  Fragment<V> f;
+  f.lambda_ = lambda;
+  fill_fragment(f, t, x, y, depth, mode, primitive_id);
+  return f;
 }
 
 // The varyings type of a shader, checked (see varyings.hpp).
