@@ -44,6 +44,17 @@ inline Rect draw_pixels(const RenderTarget& target, const Rect& viewport, const 
   return r;
 }
 
+// An optimisation barrier for one float (it stays a scalar in a register; no instruction).
+inline void keep_scalar(float& v) {
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+  asm("" : "+x"(v));
+#elif defined(__GNUC__)
+  asm("" : "+r"(v));
+#else
+  (void)v;
+#endif
+}
+
 // Depth test, fragment shader, write: one covered pixel. The depth test runs first; the
 // depth is written only for fragments the shader keeps, so testing early gives exactly
 // GL's late-test result (a Glass shader cannot write depth). `trace` is null except for
@@ -54,8 +65,7 @@ GLASS_INLINE_FRAGMENT inline void process_fragment(RenderTarget& target, const S
                                                   const EdgeValues& e, const DrawOptions& options, bool depth_test,
                                                   std::uint32_t primitive_id, DrawStats& stats, FragmentTrace* trace) {
   ++stats.fragments_generated;
-  Fragment<varyings_of<Shader>> fragment;  // built in place (shader.hpp's fill_fragment says why)
-  const vec3& lambda = fragment.lambda_ = screen_barycentrics(t, e);
+  const vec3 lambda = screen_barycentrics(t, e);
   const float depth = interpolate_depth(t, lambda);
   if (trace) [[unlikely]]
     trace_coverage(*trace, t, e, lambda, depth, depth_test ? std::optional<float>(target.depth(x, y)) : std::nullopt,
@@ -66,6 +76,8 @@ GLASS_INLINE_FRAGMENT inline void process_fragment(RenderTarget& target, const S
     return;
   }
   ++stats.fragments_depth_passed;
+  Fragment<varyings_of<Shader>> fragment;  // built in place (shader.hpp's fill_fragment says why)
+  fragment.lambda_.x = lambda.x, fragment.lambda_.y = lambda.y, fragment.lambda_.z = lambda.z;
   fill_fragment(fragment, t, x, y, depth, options.interpolation, primitive_id);
   ++stats.fragments_shaded;
   if (trace) [[unlikely]]
@@ -76,14 +88,16 @@ GLASS_INLINE_FRAGMENT inline void process_fragment(RenderTarget& target, const S
     ++stats.fragments_discarded;
     return;
   }
-  // Component by component, through volatile loads the compiler may not merge: a shader that
-  // is not inlined stores its colour in pieces (an optional<vec4> returned in memory), and one
-  // 16-byte reload of it waits for those stores to retire (a store-forwarding stall). perf
-  // showed it as most of a flat-shaded fragment's time, and, once GCC had merged four plain
-  // component copies into one 16-byte load, as a third of a student shader's fragment.
-  const volatile float* shaded = &(*color)[0];
+  // Component by component, each through an empty asm the compiler cannot see into, so it
+  // cannot merge the four into one 16-byte load: a shader that is not inlined stores its
+  // colour in pieces (an optional<vec4> returned in memory), and a 16-byte reload of those
+  // stores waits for them to retire (a store-forwarding stall). perf showed it as most of a
+  // flat-shaded fragment's time, and, once GCC had merged four plain component copies, as a
+  // third of a student shader's fragment. An inlined shader's colour stays in registers.
+  float r = color->r, g = color->g, b = color->b, a = color->a;
+  keep_scalar(r), keep_scalar(g), keep_scalar(b), keep_scalar(a);
   vec4& out = target.color(x, y);
-  out.r = shaded[0], out.g = shaded[1], out.b = shaded[2], out.a = shaded[3];
+  out.r = r, out.g = g, out.b = b, out.a = a;
   if (depth_test && options.depth_write) target.depth(x, y) = depth;
   if (trace) [[unlikely]]
     trace->written = true;
