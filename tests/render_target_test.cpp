@@ -29,25 +29,26 @@ TEST(RenderTarget, ClearSetsColourAndDepth) {
   EXPECT_FALSE(glass::RenderTarget(3, 2, {.depth = false}).has_depth());
 }
 
-// The clear runs in 65,536-pixel bands on the pool, with streaming stores: every pixel of a
-// target larger than a band and not a multiple of it, at 1 and 2 threads, with and without depth.
+// The clear runs in 65,536-pixel bands on the pool, with streaming stores from 2^20 pixels on:
+// every pixel of a target above that and not a multiple of a band, and of a small one, at 1 and
+// 2 threads, with and without depth.
 TEST(RenderTarget, ClearReachesEveryPixelAtAnyThreadCount) {
-  for (int threads : {1, 2}) {
-    for (bool depth : {true, false}) {
-      glass::RenderTarget t(517, 263, {.depth = depth});  // 135,971 pixels: two bands and a part
-      for (int y = 0; y < t.height(); ++y)
-        for (int x = 0; x < t.width(); ++x) t.color(x, y) = vec4(9);
-      const vec4 c(0.125f, -0.0f, 3.5f, 0.75f);
-      t.clear(c, 0.25f, threads);
-      int wrong = 0;
-      for (int y = 0; y < t.height(); ++y)
-        for (int x = 0; x < t.width(); ++x) {
-          wrong += std::memcmp(&t.color(x, y), &c, sizeof c) != 0;  // bits: -0 stays -0
-          if (depth) wrong += t.depth(x, y) != 0.25f;
-        }
-      EXPECT_EQ(wrong, 0) << threads << " thread(s), depth " << depth;
-    }
-  }
+  for (int threads : {1, 2})
+    for (bool depth : {true, false})
+      for (const int side : {517, 1031}) {  // 517 x 515: ordinary stores; 1031 x 1029: streamed, 16 bands and a part
+        glass::RenderTarget t(side, side - 2, {.depth = depth});
+        for (int y = 0; y < t.height(); ++y)
+          for (int x = 0; x < t.width(); ++x) t.color(x, y) = vec4(9);
+        const vec4 c(0.125f, -0.0f, 3.5f, 0.75f);
+        t.clear(c, 0.25f, threads);
+        int wrong = 0;
+        for (int y = 0; y < t.height(); ++y)
+          for (int x = 0; x < t.width(); ++x) {
+            wrong += std::memcmp(&t.color(x, y), &c, sizeof c) != 0;  // bits: -0 stays -0
+            if (depth) wrong += t.depth(x, y) != 0.25f;
+          }
+        EXPECT_EQ(wrong, 0) << threads << " thread(s), depth " << depth << ", side " << side;
+      }
 }
 
 TEST(RenderTarget, PngIsSrgbEncodedWithLinearAlpha) {

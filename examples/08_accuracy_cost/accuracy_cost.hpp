@@ -231,7 +231,7 @@ inline mat4 ground_view_projection(int width, int height) {
 inline Image render_ground(const glass::Texture& checker, const glass::SamplerState& state, bool quad, int width,
                            int height, int threads, int factor = 1) {
   RenderTarget& target = scratch_target(width * factor, height * factor);
-  target.clear(texture_filtering::kSky);
+  target.clear(texture_filtering::kSky, 1.0f, threads);  // the clear on the draw's threads too
   const TexturedShader shader{ground_view_projection(width, height), {&checker, state}, quad};
   glass::draw(target, texture_filtering::make_ground(), shader, {.cull = glass::Cull::back, .threads = threads});
   return factor == 1 ? target.image() : box_resolve(target.image(), factor);
@@ -261,7 +261,7 @@ inline glass::Mesh make_floor(int cells) {
 inline Image render_floor(const glass::Texture& checker, const glass::Mesh& floor, glass::Interpolation interpolation,
                           int width, int height, int threads, int factor = 1) {
   RenderTarget& target = scratch_target(width * factor, height * factor);
-  target.clear(texture_filtering::kSky);
+  target.clear(texture_filtering::kSky, 1.0f, threads);
   const vec3 eye(0, 1, 0), ahead(0, -std::sin(glm::radians(25.0f)), -std::cos(glm::radians(25.0f)));
   const mat4 vp = glm::perspective(glm::radians(60.0f), float(width) / float(height), 0.05f, 100.0f) *
                   glm::lookAt(eye, eye + ahead, vec3(0, 1, 0));
@@ -299,7 +299,7 @@ inline Image render_spokes(int bits, int width, int height, int threads) {
   Image out(width * kSpokeFrames, height);
   for (int frame = 0; frame < kSpokeFrames; ++frame) {
     RenderTarget& target = scratch_target(width, height);
-    target.clear(vec4(0, 0, 0, 1));
+    target.clear(vec4(0, 0, 0, 1), 1.0f, threads);
     glass::draw(target, make_spokes(frame, float(width) / float(height)), ColorShader{mat4(1), vec4(1)},
                 {.threads = threads, .subpixel_bits = bits});
     for (int y = 0; y < height; ++y)
@@ -345,7 +345,7 @@ inline Image render_lit(const glass::Mesh& mesh, Lit how, const glass::Texture* 
                         int threads) {
   using namespace lod_normal_map;
   RenderTarget& target = scratch_target(width, height);
-  target.clear(vec4(0.02f, 0.02f, 0.03f, 1.0f));
+  target.clear(vec4(0.02f, 0.02f, 0.03f, 1.0f), 1.0f, threads);
   const float aspect = float(width) / float(height);
   const auto lit = [&](auto s) {
     s.model = mat4(1);
@@ -415,7 +415,7 @@ inline Image render_panels(bool reversed, float near, bool front_only, int width
   camera.reversed_depth = reversed;
   const mat4 vp = camera.view_projection(float(width) / float(height));
   RenderTarget& target = scratch_target(width, height);
-  target.clear(texture_filtering::kSky, reversed ? 0.0f : 1.0f);
+  target.clear(texture_filtering::kSky, reversed ? 0.0f : 1.0f, threads);
   const glass::DrawOptions options{.cull = glass::Cull::back,
                                    .depth_compare = reversed ? glass::CompareOp::greater : glass::CompareOp::less,
                                    .threads = threads};

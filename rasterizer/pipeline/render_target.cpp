@@ -32,15 +32,17 @@ RenderTarget::RenderTarget(int width, int height, TargetOptions options) {
 
 namespace {
 
-// Fills [begin, end) with copies of the 16 bytes at `value`, with non-temporal (streaming)
+// Fills [begin, end) with copies of the 16 bytes at `value`; with `stream`, by non-temporal
 // stores where the CPU has them and `begin` is 16-byte aligned: a store that misses the cache
-// then does not first read the line it overwrites. A 1080p clear is 41 MB, far beyond the
-// caches, and this VM fills it at about 6 GB/s with ordinary stores, 12-14 GB/s streaming
-// (a tenth to a fifth of a frame of the standard scenes at one thread, by perf). The values
-// stored are the same either way.
-void fill_16_bytes(float* begin, float* end, const float (&value)[4]) {
+// then does not first read the line it overwrites, and leaves the caches alone. A 1080p clear
+// is 41 MB, far beyond the caches, and this VM fills it at about 6 GB/s with ordinary stores,
+// 12-14 GB/s streaming (a tenth to a fifth of a frame of the standard scenes at one thread,
+// by perf). A small target is better left in the cache for the draw that follows (the
+// accuracy report's 640x360 frames read back after their draw took twice as long after a
+// streaming clear). The values stored are the same either way.
+void fill_16_bytes(float* begin, float* end, const float (&value)[4], bool stream) {
 #if defined(__SSE2__)
-  if (reinterpret_cast<std::uintptr_t>(begin) % 16 == 0) {
+  if (stream && reinterpret_cast<std::uintptr_t>(begin) % 16 == 0) {
     const __m128 v = _mm_loadu_ps(value);
     for (; begin + 4 <= end; begin += 4) _mm_stream_ps(begin, v);
     _mm_sfence();  // the streaming stores are seen before the draw's ordinary ones
@@ -56,11 +58,13 @@ void fill_16_bytes(float* begin, float* end, const float (&value)[4]) {
 void RenderTarget::clear(vec4 color, float depth, int threads) {
   constexpr std::size_t kBand = std::size_t{1} << 16;  // pixels a thread clears at a time
   const std::size_t pixels = color_.pixels.size();
+  constexpr std::size_t kStreamPixels = std::size_t{1} << 20;  // 16 MiB of colour and more: stream
+  const bool stream = pixels >= kStreamPixels;
   const float c[4] = {color.r, color.g, color.b, color.a}, d[4] = {depth, depth, depth, depth};
   parallel_for((pixels + kBand - 1) / kBand, resolve_threads(threads), [&](std::size_t band) {
     const std::size_t begin = band * kBand, end = std::min(pixels, begin + kBand);
-    fill_16_bytes(&color_.pixels[begin].r, &color_.pixels[begin].r + 4 * (end - begin), c);
-    if (!depth_.empty()) fill_16_bytes(depth_.data() + begin, depth_.data() + end, d);
+    fill_16_bytes(&color_.pixels[begin].r, &color_.pixels[begin].r + 4 * (end - begin), c, stream);
+    if (!depth_.empty()) fill_16_bytes(depth_.data() + begin, depth_.data() + end, d, stream);
   });
 }
 
