@@ -14,6 +14,7 @@
 #include "../../pipeline/trace.hpp"
 #include "../camera.hpp"
 #include "../reflectance.hpp"
+#include "gouraud.hpp"
 
 namespace glass {
 
@@ -28,9 +29,8 @@ struct FlatShader {
   vec3 eye{0, 0, 3};
 
   VertexOut<Varyings> vertex(const MeshVertex& in) const {
-    const vec4 world = model * vec4(in.position, 1.0f);
-    const vec3 n = safe_normalize(normals * in.normal);
-    return {view_projection * world, {shade(*lights, material, vec3(world), n, eye)}};
+    const LitVertex v = light_vertex(in, model, view_projection, normals, *lights, material, eye);
+    return {v.clip_position, {v.color}};
   }
   std::optional<vec4> fragment(const Fragment<Varyings>& f) const {
     const vec3 lit = f.flat().color;

@@ -10,6 +10,19 @@
 
 namespace glass {
 
+// A vertex lit where it is, with its own normal: the vertex stage of Gouraud shading, and of
+// flat shading (flat.hpp), whose fragments take the provoking vertex's colour.
+struct LitVertex {
+  vec4 clip_position;
+  vec3 color;
+};
+inline LitVertex light_vertex(const MeshVertex& in, const mat4& model, const mat4& view_projection, const mat3& normals,
+                              const Lights& lights, const Material& material, vec3 eye) {
+  const vec4 world = model * vec4(in.position, 1.0f);
+  const vec3 n = safe_normalize(normals * in.normal);
+  return {view_projection * world, shade(lights, material, vec3(world), n, eye)};
+}
+
 struct GouraudShader {
   struct Varyings {
     vec3 color;
@@ -21,9 +34,8 @@ struct GouraudShader {
   vec3 eye{0, 0, 3};
 
   VertexOut<Varyings> vertex(const MeshVertex& in) const {
-    const vec4 world = model * vec4(in.position, 1.0f);
-    const vec3 n = safe_normalize(normals * in.normal);
-    return {view_projection * world, {shade(*lights, material, vec3(world), n, eye)}};
+    const LitVertex v = light_vertex(in, model, view_projection, normals, *lights, material, eye);
+    return {v.clip_position, {v.color}};
   }
   std::optional<vec4> fragment(const Fragment<Varyings>& f) const { return vec4(f.varyings.color, 1.0f); }
 };
