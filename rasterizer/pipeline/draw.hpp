@@ -77,8 +77,7 @@ GLASS_INLINE_FRAGMENT inline void process_fragment(RenderTarget& target, const S
   }
   ++stats.fragments_depth_passed;
   Fragment<varyings_of<Shader>> fragment;  // built in place (shader.hpp's fill_fragment says why)
-  fragment.lambda_.x = lambda.x, fragment.lambda_.y = lambda.y, fragment.lambda_.z = lambda.z;
-  fill_fragment(fragment, t, x, y, depth, options.interpolation, primitive_id);
+  fill_fragment(fragment, t, x, y, depth, lambda, options.interpolation, primitive_id);
   ++stats.fragments_shaded;
   if (trace) [[unlikely]]
     trace_varyings(*trace, fragment);

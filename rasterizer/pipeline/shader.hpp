@@ -82,14 +82,16 @@ struct Fragment {
   Interpolation mode_ = Interpolation::perspective;
 };
 
-// Fills fragment `f`, whose lambda_ (the screen barycentrics) is already set, for pixel (x, y)
-// of `t`: the perspective weights μ, then the varyings. In place, because the per-fragment path
-// builds its Fragment where the shader reads it: copying a Fragment assembled from float
-// stores with wider loads stalls on store forwarding, which perf showed as a third of a
-// student shader's fragment.
+// Fills fragment `f` for pixel (x, y) of `t` with screen barycentrics `lambda`: the perspective
+// weights μ, then the varyings. In place, because the per-fragment path builds its Fragment
+// where the shader reads it: copying a Fragment assembled from float stores with wider loads
+// stalls on store forwarding, which perf showed as a third of a student shader's fragment
+// (hence lambda too is stored component by component, from registers).
 template <class V>
 GLASS_INLINE_FRAGMENT inline void fill_fragment(Fragment<V>& f, const Triangle<varying_count<V>>& t, int x, int y,
-                                                float depth, Interpolation mode, std::uint32_t primitive_id) {
+                                                float depth, const vec3& lambda, Interpolation mode,
+                                                std::uint32_t primitive_id) {
+  f.lambda_.x = lambda.x, f.lambda_.y = lambda.y, f.lambda_.z = lambda.z;
   f.pixel = {x, y};
   f.position = {float(x) + 0.5f, float(y) + 0.5f};
   f.depth = depth;
@@ -106,8 +108,7 @@ GLASS_INLINE_FRAGMENT inline Fragment<V> make_fragment(const Triangle<varying_co
                                                        const vec3& lambda, Interpolation mode,
                                                        std::uint32_t primitive_id = 0) {
   Fragment<V> f;
-  f.lambda_ = lambda;
-  fill_fragment(f, t, x, y, depth, mode, primitive_id);
+  fill_fragment(f, t, x, y, depth, lambda, mode, primitive_id);
   return f;
 }
 

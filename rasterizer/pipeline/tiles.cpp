@@ -62,8 +62,7 @@ class Pool {
     {
       std::lock_guard lock(mutex_);
       while (int(workers_.size()) < job.helpers_wanted) workers_.emplace_back([this] { work(); });
-      if (jobs_.size() == jobs_.capacity()) jobs_.reserve(std::max<std::size_t>(16, 2 * jobs_.size()));
-      jobs_.push_back(&job);  // no allocation once 16 callers' jobs have fitted
+      jobs_.push_back(&job);  // allocates only past the most jobs ever queued at once
     }
     wake_.notify_all();
     work_on(job);  // the calling thread takes indices too; its counters count where they are
