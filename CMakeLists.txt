@@ -67,6 +67,30 @@ target_link_libraries(glass PUBLIC glm::glm PkgConfig::OpenImageIO PRIVATE $<BUI
                       TinyGLTF::TinyGLTF meshoptimizer::meshoptimizer nlohmann_json::nlohmann_json)
 target_compile_options(glass INTERFACE -ffp-contract=off)
 
+# The wide path's instruction set (rasterizer/wide.hpp). Its 8 lanes are one 256-bit AVX2
+# register or two SSE2 ones: the same bits either way (no FMA: -mavx2 does not enable it, and
+# -ffp-contract=off would not contract anyway). "auto" uses AVX2 when the machine that builds
+# has it; "avx2" always (the binaries then need an AVX2 CPU); "baseline" the x86-64 baseline.
+set(GLASS_SIMD "auto" CACHE STRING "Instruction set of the wide path: auto, avx2 or baseline")
+set_property(CACHE GLASS_SIMD PROPERTY STRINGS auto avx2 baseline)
+if(GLASS_SIMD STREQUAL "auto")
+  include(CheckCXXSourceRuns)
+  check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"avx2\") ? 0 : 1; }" GLASS_HOST_HAS_AVX2)
+  set(GLASS_USE_AVX2 ${GLASS_HOST_HAS_AVX2})
+elseif(GLASS_SIMD STREQUAL "avx2")
+  set(GLASS_USE_AVX2 ON)
+elseif(GLASS_SIMD STREQUAL "baseline")
+  set(GLASS_USE_AVX2 OFF)
+else()
+  message(FATAL_ERROR "GLASS_SIMD is '${GLASS_SIMD}': say auto, avx2 or baseline")
+endif()
+if(GLASS_USE_AVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  target_compile_options(glass PUBLIC -mavx2)
+  message(STATUS "Glass: the wide path uses AVX2 (GLASS_SIMD=${GLASS_SIMD})")
+else()
+  message(STATUS "Glass: the wide path uses the baseline instruction set (GLASS_SIMD=${GLASS_SIMD})")
+endif()
+
 if(GLASS_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()

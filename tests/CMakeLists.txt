@@ -20,7 +20,8 @@ foreach(test IN ITEMS
     normal_mapping_example_test simplify_test bake_test lod_normal_map_test
     stability_geometry_test stability_depth_test property_test stability_shading_test stability_texture_test
     stability_tangents_test bad_input_test scene_file_test render_test trace_test counters_test debug_views_test
-    glass_cli_test gdb_test rasterize_scanline_test tiles_test accuracy_cost_test allocation_test)
+    glass_cli_test gdb_test rasterize_scanline_test tiles_test accuracy_cost_test allocation_test
+    glass_math_test rasterize_quads_test reflectance_wide_test wide_fragment_test)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${test}.cpp)
     glass_test(${test})
   endif()
@@ -42,9 +43,11 @@ if(TARGET glass_cli AND TARGET glass_cli_test)
   target_compile_definitions(glass_cli_test PRIVATE GLASS_CLI="$<TARGET_FILE:glass_cli>"
                              GLASS_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
 endif()
-if(TARGET scene_file_test)
-  target_compile_definitions(scene_file_test PRIVATE GLASS_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
-endif()
+foreach(test IN ITEMS scene_file_test wide_fragment_test)
+  if(TARGET ${test})
+    target_compile_definitions(${test} PRIVATE GLASS_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
+  endif()
+endforeach()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/llvmpipe.cmake)
   include(llvmpipe.cmake)  # llvmpipe_agreement_test: Glass's images against Mesa's llvmpipe, where it is installed
 endif()

@@ -25,6 +25,7 @@
 #include "trace.hpp"
 #include "trace_record.hpp"
 #include "vertex_stage.hpp"
+#include "wide_fragment.hpp"
 
 namespace glass {
 
@@ -163,6 +164,27 @@ void rasterize_and_shade(RenderTarget& target, const Shader& shader, const SetUp
   });
 }
 
+// The same, in 4x2 blocks through the wide path (wide_fragment.hpp): the same pixels, values and counts.
+template <class Shader, class V = varyings_of<Shader>>
+void rasterize_and_shade_wide(RenderTarget& target, const Shader& shader, const SetUpTriangle<varying_count<V>>& s,
+                              const Rect& rect, const DrawOptions& options, bool depth_test, DrawStats& stats) {
+  rasterize_quads(s.triangle, rect, [&](const QuadBlock& b) GLASS_INLINE_FRAGMENT {
+    process_block(target, shader, s.triangle, b, options, depth_test, s.primitive, stats);
+  });
+}
+
+// Whether draw() takes the wide path (DrawOptions::shading says when).
+template <class Shader>
+bool takes_wide_path(const DrawOptions& options, int threads) {
+  if constexpr (!has_wide_fragment<Shader>) {
+    return false;
+  } else {
+    if (options.trace || options.rasterizer != Rasterizer::halfspace || detail::break_at.x >= 0) return false;
+    if (options.shading == ShadingPath::scalar) return false;
+    return options.shading == ShadingPath::wide || threads != 1;
+  }
+}
+
 template <class Shader, class Vertex>
 DrawStats draw(RenderTarget& target, std::span<const Vertex> vertices, std::span<const std::uint32_t> indices,
                const Shader& shader, const DrawOptions& options = {}) {
@@ -173,6 +195,7 @@ DrawStats draw(RenderTarget& target, std::span<const Vertex> vertices, std::span
                 "the shader's vertex(const Vertex&) must return glass::VertexOut<Varyings>");
   static_assert(std::is_same_v<decltype(shader.fragment(std::declval<const Fragment<V>&>())), std::optional<vec4>>,
                 "the shader's fragment(const glass::Fragment<Varyings>&) must return std::optional<glm::vec4>");
+  static_assert(check_wide_fragment<Shader>());
 
   check_indices(indices, vertices.size());
   const Rect viewport = draw_viewport(target, options);
@@ -194,7 +217,10 @@ DrawStats draw(RenderTarget& target, std::span<const Vertex> vertices, std::span
   const auto set_up = [&](std::size_t i, DrawStats& s, auto&& emit) {  // assemble, clip, set up
     set_up_primitive(shaded, indices, i, planes, viewport, options.cull, options.subpixel_bits, s, emit);
   };
+  const bool wide = takes_wide_path<Shader>(options, threads);
   const auto shade = [&](const SetUpTriangle<N>& t, const Rect& rect, DrawStats& s) {  // rasterize, shade, write
+    if constexpr (has_wide_fragment<Shader>)
+      if (wide) return rasterize_and_shade_wide(target, shader, t, rect, options, depth_test, s);
     rasterize_and_shade(target, shader, t, rect, options, depth_test, shaded, indices, s);
   };
   if (threads == 1) {  // the single-threaded mode: one triangle after the other, through every stage

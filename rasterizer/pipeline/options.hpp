@@ -31,6 +31,14 @@ enum class Rasterizer {
   scanline,   // the classic algorithm: walk the left and right edges, fill spans (rasterize_scanline.hpp)
 };
 
+// Which fragment path shades (pipeline/wide_fragment.hpp). Both give the same bits; the scalar
+// path is the one to step through, the wide one shades 4x2 blocks of pixels in 8 SIMD lanes.
+enum class ShadingPath {
+  automatic,  // wide for a shader that has a wide fragment(), except in the single-threaded mode
+  scalar,     // always one fragment at a time (process_fragment, draw.hpp)
+  wide,       // wide for a shader that has one, at any thread count
+};
+
 struct DrawOptions {
   Cull cull = Cull::none;
   bool depth_test = true;  // ignored (as in GL) when the target has no depth buffer
@@ -50,6 +58,9 @@ struct DrawOptions {
   // implementations do) is the default and the most accurate; fewer is an accuracy knob that
   // shows why sub-pixel precision matters (examples/08_accuracy_cost).
   int subpixel_bits = 8;
+  // The scalar path always serves a shader without a wide fragment(), a traced draw, the
+  // scanline rasterizer and GLASS_BREAK_AT, whatever this says.
+  ShadingPath shading = ShadingPath::automatic;
   PixelTrace* trace = nullptr;  // record every fragment at trace->pixel into it (trace.hpp)
   const char* label = "";       // what the trace calls this draw
 };

@@ -243,6 +243,7 @@ DrawOptions object_draw_options(RenderJob& job, std::size_t object) {
   d.cull = job.objects[object].object->material.cull;
   d.depth_test = job.scene->settings.depth_test;
   d.threads = job.threads;
+  d.shading = job.options.shading;
   if (job.trace) {
     d.trace = &*job.trace;
     d.label = job.objects[object].object->name.c_str();

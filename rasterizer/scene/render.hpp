@@ -31,6 +31,7 @@ struct RenderOptions {
   std::optional<int> samples{};
   std::optional<int> threads{};
   View view = View::color;
+  ShadingPath shading = ShadingPath::automatic;  // DrawOptions::shading: the same image either way
   std::optional<ivec2> trace_pixel{};  // record that pixel's history (result.trace); in output pixels
   // Called with the fraction done (0 to 1) between draws; the command line's progress bar.
   std::function<void(double)> progress{};

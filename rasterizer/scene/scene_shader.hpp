@@ -28,6 +28,8 @@
 #include "../shading/lights.hpp"
 #include "../shading/normal_map.hpp"
 #include "../shading/reflectance.hpp"
+#include "../shading/reflectance_wide.hpp"
+#include "../pipeline/wide_fragment.hpp"
 #include "../texture/sampler.hpp"
 #include "scene.hpp"
 
@@ -102,10 +104,38 @@ constexpr auto pick() {
     else return Surface{};
   }
 }
+
+// The variants with a wide path (pipeline/wide_fragment.hpp): those without textures (their
+// varyings over 8 lanes below); a textured variant keeps the scalar path.
+template <Features F>
+inline constexpr bool wide = !F.textured && F.model != ShadingModel::normal_mapped;
+struct WideNone {};
+struct WideColor3 {
+  WVec3 color;
+};
+struct WideSurface {
+  WVec3 world_position;
+  WVec3 normal;
+};
+template <Features F>
+constexpr auto pick_wide() {
+  if constexpr (F.model == ShadingModel::unlit) return WideNone{};
+  else if constexpr (F.model == ShadingModel::gouraud || F.model == ShadingModel::flat) return WideColor3{};
+  else return WideSurface{};
+}
+template <Features F, bool = wide<F>>
+struct WideOf {
+  struct Argument {};  // no wide fragment(): this overload is never viable
+};
+template <Features F>
+struct WideOf<F, true> {
+  using WideVaryings = decltype(pick_wide<F>());
+  using Argument = WideFragment<decltype(pick<F>()), WideVaryings>;
+};
 }  // namespace scene_varyings
 
 template <Features F>
-struct SceneShader {
+struct SceneShader : scene_varyings::WideOf<F> {
   using Varyings = decltype(scene_varyings::pick<F>());
   static constexpr bool lit = F.model != ShadingModel::unlit;
 
@@ -145,6 +175,36 @@ struct SceneShader {
     if (tracing()) [[unlikely]]
       trace("lit colour", c);
     return c;
+  }
+
+  // light() over 8 lanes (reflectance_wide.hpp): the same sum in the same order, a lane skipping
+  // a point light at its surface point as the scalar `continue` does.
+  WVec3 light(const Material& m, const WVec3& p, const WVec3& n, const WMask& active) const {
+    const WVec3 v = safe_normalize(eye - p, n, active);
+    WVec3 c(lights->ambient * m.diffuse);
+    if constexpr (F.point_lights) {
+      for (const PointLight& l : lights->points) {
+        const WVec3 to_light = l.position - p;
+        const WFloat d = length(to_light);
+        const WMask lit_lanes = d > 0.0f;
+        const WVec3 to = safe_normalize(to_light, active && lit_lanes);
+        c = select(lit_lanes, c + l.color * attenuation(l, d) * term(m, n, to, v, active, active && lit_lanes), c);
+      }
+    }
+    if constexpr (F.directional_lights) {
+      for (const DirectionalLight& l : lights->directionals)
+        c += l.color * term(m, n, WVec3(safe_normalize(-l.direction)), v, active, active);
+    }
+    return c;
+  }
+  static WVec3 term(const Material& m, const WVec3& n, const WVec3& l, const WVec3& v, const WMask& active,
+                    const WMask& counted) {
+    if constexpr (F.specular) {
+      return reflected(m, n, l, v, active, counted);
+    } else {
+      counters().lighting_evaluations += std::uint64_t(active_lanes(counted));
+      return m.diffuse * lambert(n, l);
+    }
   }
 
   // For a traced fragment only: a vector in world space, and in tangent space when there is a frame.
@@ -280,6 +340,22 @@ struct SceneShader {
         m.diffuse *= vec3(texel);
       }
       return vec4(light(m, in.world_position, n), 1.0f);
+    }
+  }
+
+  // The untextured variants' fragment() over 8 lanes, line for line the scalar one above.
+  WideColor fragment(const typename scene_varyings::WideOf<F>::Argument& f) const
+    requires(scene_varyings::wide<F>)
+  {
+    if constexpr (F.model == ShadingModel::unlit) {
+      return {WVec4(WVec3(material.diffuse), WFloat(1.0f))};
+    } else if constexpr (F.model == ShadingModel::gouraud) {
+      return {WVec4(f.varyings.color, WFloat(1.0f))};
+    } else if constexpr (F.model == ShadingModel::flat) {
+      return {WVec4(WVec3(f.flat().color), WFloat(1.0f))};
+    } else {
+      const WVec3 n = safe_normalize(f.varyings.normal, f.active);
+      return {WVec4(light(material, f.varyings.world_position, n, f.active), WFloat(1.0f))};
     }
   }
 };

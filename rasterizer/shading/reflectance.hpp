@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "../glass_math.hpp"
 #include "../math.hpp"
 #include "../pipeline/counters.hpp"
 #include "lights.hpp"
@@ -37,7 +38,7 @@ inline float phong_specular(vec3 n, vec3 l, vec3 v, float s) {
   if (glm::dot(n, l) <= 0) return 0;
   const vec3 r = 2.0f * glm::dot(n, l) * n - l;
   const float rv = std::max(glm::dot(r, v), 0.0f);
-  return s == 0 ? 1.0f : std::pow(rv, s);
+  return s == 0 ? 1.0f : glass::pow(rv, s);
 }
 
 // Blinn-Phong (Blinn 1977): (n·h)^s with h = normalize(l + v); zero on the dark side.
@@ -45,7 +46,7 @@ inline float blinn_phong_specular(vec3 n, vec3 l, vec3 v, float s) {
   if (glm::dot(n, l) <= 0) return 0;
   const vec3 h = safe_normalize(l + v, n);  // l = −v: no half vector; take the normal
   const float nh = std::max(glm::dot(n, h), 0.0f);
-  return s == 0 ? 1.0f : std::pow(nh, s);
+  return s == 0 ? 1.0f : glass::pow(nh, s);
 }
 
 enum class Specular { none, phong, blinn_phong };

@@ -93,7 +93,7 @@ float footprint_texels(const Texture& t, vec2 duv_dx, vec2 duv_dy) {
 }
 
 float texture_lod(const Texture& t, const SamplerState& s, vec2 duv_dx, vec2 duv_dy) {
-  return detail::clamp_lod(std::log2(footprint_texels(t, duv_dx, duv_dy)), s);
+  return detail::clamp_lod(glass::log2(footprint_texels(t, duv_dx, duv_dy)), s);
 }
 
 // Anisotropic filtering as EXT_texture_filter_anisotropic describes it: with the
@@ -107,7 +107,7 @@ vec4 detail::texture_grad_anisotropic(const Sampler2D& sampler, vec2 uv, vec2 du
   // A point footprint (both axes 0) needs one probe; a line (one axis 0) the most allowed.
   const float ratio = p_max == 0 ? 1.0f : p_min > 0 ? std::ceil(p_max / p_min) : float(max_aniso);
   const int n = std::isfinite(ratio) ? std::clamp(int(std::min(ratio, 16.0f)), 1, max_aniso) : max_aniso;
-  const float lod = std::log2(p_max / float(n));
+  const float lod = glass::log2(p_max / float(n));
   if (n == 1) return sample_at_lod(sampler, uv, lod);
   vec4 sum(0);
   for (int k = 0; k < n; ++k) {

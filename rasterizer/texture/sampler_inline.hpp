@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 
+#include "../glass_math.hpp"
 #include "../pipeline/counters.hpp"
 #include "../pipeline/trace.hpp"
 
@@ -127,7 +128,7 @@ inline vec4 texture_grad(const Sampler2D& sampler, vec2 uv, vec2 duv_dx, vec2 du
   const SamplerState& s = sampler.state;
   const float px = detail::length_in_texels(t, duv_dx), py = detail::length_in_texels(t, duv_dy);
   if (std::clamp(s.max_anisotropy, 1, 16) == 1 || s.mip_filter == MipFilter::none)
-    return detail::sample_at_lod(sampler, uv, std::log2(std::max(px, py)));
+    return detail::sample_at_lod(sampler, uv, glass::log2(std::max(px, py)));
   return detail::texture_grad_anisotropic(sampler, uv, duv_dx, duv_dy, px, py);
 }
 

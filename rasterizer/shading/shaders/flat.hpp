@@ -37,6 +37,12 @@ struct FlatShader {
     trace("lit colour (the provoking vertex's, from the vertex stage)", lit);
     return vec4(lit, 1.0f);
   }
+  struct WideVaryings {  // the same, 8 pixels at a time (pipeline/wide_fragment.hpp)
+    WVec3 color;
+  };
+  WideColor fragment(const WideFragment<Varyings, WideVaryings>& f) const {
+    return {WVec4(WVec3(f.flat().color), WFloat(1.0f))};
+  }
 };
 
 }  // namespace glass

@@ -7,6 +7,7 @@
 #include "../../geometry/mesh.hpp"
 #include "../camera.hpp"
 #include "../reflectance.hpp"
+#include "../../pipeline/wide_fragment.hpp"
 
 namespace glass {
 
@@ -38,6 +39,12 @@ struct GouraudShader {
     return {v.clip_position, {v.color}};
   }
   std::optional<vec4> fragment(const Fragment<Varyings>& f) const { return vec4(f.varyings.color, 1.0f); }
+  struct WideVaryings {  // the same, 8 pixels at a time (pipeline/wide_fragment.hpp)
+    WVec3 color;
+  };
+  WideColor fragment(const WideFragment<Varyings, WideVaryings>& f) const {
+    return {WVec4(f.varyings.color, WFloat(1.0f))};
+  }
 };
 
 }  // namespace glass

@@ -8,6 +8,8 @@
 #include "../../geometry/mesh.hpp"
 #include "../camera.hpp"
 #include "../reflectance.hpp"
+#include "../reflectance_wide.hpp"
+#include "../../pipeline/wide_fragment.hpp"
 
 namespace glass {
 
@@ -29,6 +31,15 @@ struct PhongShader {
   std::optional<vec4> fragment(const Fragment<Varyings>& f) const {
     const vec3 n = safe_normalize(f.varyings.normal);
     return vec4(shade(*lights, material, f.varyings.world_position, n, eye), 1.0f);
+  }
+  // The same, 8 pixels at a time (pipeline/wide_fragment.hpp): bit for bit the scalar colour.
+  struct WideVaryings {
+    WVec3 world_position;
+    WVec3 normal;
+  };
+  WideColor fragment(const WideFragment<Varyings, WideVaryings>& f) const {
+    const WVec3 n = safe_normalize(f.varyings.normal, f.active);
+    return {WVec4(shade(*lights, material, f.varyings.world_position, n, eye, f.active), WFloat(1.0f))};
   }
 };
 

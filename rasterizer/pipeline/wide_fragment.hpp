@@ -1,0 +1,364 @@
+// The wide path: a 4x2 block of pixels (two 2x2 quads, rasterize_quads.hpp) interpolated
+// and shaded in 8 SIMD lanes at once, with exactly the bits of the scalar path
+// (process_fragment in draw.hpp), which stays the specification.
+//
+// The contract. A shader that wants a wide path declares, next to its scalar Varyings and
+// fragment(), the same varyings over 8 lanes and a second fragment() overload:
+//
+//   struct MyShader {
+//     struct Varyings { glm::vec3 normal; };
+//     struct WideVaryings { glass::WVec3 normal; };   // the same members, in the same order:
+//                                                      // float -> WFloat, vecN -> WVecN
+//     std::optional<glm::vec4> fragment(const glass::Fragment<Varyings>& f) const {
+//       return glm::vec4(glm::normalize(f.varyings.normal) * 0.5f + 0.5f, 1.0f);
+//     }
+//     glass::WideColor fragment(const glass::WideFragment<Varyings, WideVaryings>& f) const {
+//       const glass::WVec3 n = f.varyings.normal / glass::length(f.varyings.normal);
+//       return {glass::WVec4(n * glass::WFloat(0.5f) + glass::WVec3(glm::vec3(0.5f)), 1.0f)};
+//     }
+//     ...vertex() as usual
+//   };
+//
+// The wide fragment() must compute, in every lane f.active holds, what the scalar one
+// computes for that pixel: the same operations in the same order (wide.hpp's vocabulary
+// mirrors GLM's), the same per-fragment functions (glass_math.hpp's pow, log2, exp2, never
+// the C library's), and for a lane the common formula does not fit (a zero vector to
+// normalise, an overflow) the scalar function on that lane (reflectance_wide.hpp's
+// safe_normalize shows how). It returns the colours and, in WideColor::discarded, the lanes
+// it discards. Counters it bumps (counters.hpp) it bumps once per active lane, as the scalar
+// path would. has_wide_fragment<Shader> checks the types at compile time; draw() takes the
+// wide path only for a shader that has both; glass::testing::expect_wide_equals_scalar
+// (tests/wide_test_util.hpp) asserts in one line that a shader's two paths agree.
+#pragma once
+
+#include <bit>
+#include <concepts>
+#include <cstdint>
+#include <optional>
+#include <tuple>
+#include <type_traits>
+#include <utility>
+
+#include "../wide.hpp"
+#include "counters.hpp"
+#include "depth.hpp"
+#include "interpolate.hpp"
+#include "rasterize_quads.hpp"
+#include "render_target.hpp"
+#include "shader.hpp"
+#include "stats.hpp"
+
+namespace glass {
+
+// What a wide fragment() returns: a colour per lane, and the lanes it discards.
+struct WideColor {
+  WVec4 color;
+  WMask discarded = WMask(false);
+};
+
+// What a wide fragment() receives: 8 lanes of one triangle, lane i = pixel
+// (block.x + i % 4, block.y + i / 4). Lanes outside `active` (not covered, or failed the
+// depth test) hold values interpolated all the same and are never written.
+template <class V, class WV>
+struct WideFragment {
+  ivec2 block;        // the block's top-left pixel
+  WMask active;       // the lanes whose colour is written, unless discarded
+  WVec2 position;     // pixel centres, pixel + 0.5 (gl_FragCoord.xy, y down)
+  WFloat depth;       // window depth in [0, 1]
+  bool front_facing;  // gl_FrontFacing, the same for every lane
+  WV varyings;
+  std::uint32_t primitive_id = 0;
+  // The varyings of the triangle's first (provoking) vertex, as Fragment::flat().
+  V flat() const { return from_floats<V>(triangle_->provoking); }
+
+  // Fragment's derivatives, lane for lane: dFdx()/dFdy() exact (varying_derivatives), and
+  // dFdx_quad()/dFdy_quad() the differences across each 2x2 quad (GLSL's dFdxFine, dFdyFine):
+  // here they cost no interpolation, the neighbours being lanes of the block, helpers or not.
+  // Counted as the scalar path counts them (N floats per active lane, 2N for a quad's).
+  // `lanes` (default: the active ones) are the lanes the scalar path would ask for them: a
+  // shader that discards first and then takes a derivative passes the lanes it kept.
+  WV dFdx() const { return derivative(0, active); }
+  WV dFdy() const { return derivative(1, active); }
+  WV dFdx_quad() const { return quad_derivative(0, active); }
+  WV dFdy_quad() const { return quad_derivative(1, active); }
+  WV dFdx(const WMask& lanes) const { return derivative(0, lanes); }
+  WV dFdy(const WMask& lanes) const { return derivative(1, lanes); }
+  WV dFdx_quad(const WMask& lanes) const { return quad_derivative(0, lanes); }
+  WV dFdy_quad(const WMask& lanes) const { return quad_derivative(1, lanes); }
+
+  static constexpr int N = varying_count<V>;
+  using WideFloats = std::array<WFloat, std::size_t(N) + 1>;  // (+1: never zero-length)
+  const Triangle<N>* triangle_ = nullptr;
+  Interpolation mode_ = Interpolation::perspective;
+  WFloat lambda_[3], mu_[3];
+  WideFloats floats_;
+  // Every lane's varyings are what varyings_at() computes for its pixel (Σ λ q > 0 and a finite
+  // 1/Σ λ q in each lane, or not perspective): the quad differences are then lane differences.
+  bool regular_ = true;
+
+ private:
+  WV derivative(int axis, const WMask& lanes) const;
+  WV quad_derivative(int axis, const WMask& lanes) const;
+  WV make(const WideFloats& f) const;
+};
+
+namespace detail {
+
+template <class T>
+struct wide_member;
+template <>
+struct wide_member<float> {
+  using type = WFloat;
+};
+template <>
+struct wide_member<vec2> {
+  using type = WVec2;
+};
+template <>
+struct wide_member<vec3> {
+  using type = WVec3;
+};
+template <>
+struct wide_member<vec4> {
+  using type = WVec4;
+};
+
+template <class V, class WV, std::size_t... I>
+constexpr bool wide_members_match(std::index_sequence<I...>) {
+  using Scalar = decltype(member_types(std::declval<V&>()));
+  using Wide = decltype(member_types(std::declval<WV&>()));
+  return (std::is_same_v<typename wide_member<std::remove_cvref_t<std::tuple_element_t<I, Scalar>>>::type,
+                         std::remove_cvref_t<std::tuple_element_t<I, Wide>>> &&
+          ...);
+}
+
+template <class V, class WV>
+consteval bool wide_varyings_match() {
+  if constexpr (!std::is_aggregate_v<WV> || count_members<V>() != count_members<WV>())
+    return false;
+  else
+    return wide_members_match<V, WV>(std::make_index_sequence<count_members<V>()>{});
+}
+
+template <class M>
+constexpr int floats_in = sizeof(M) / sizeof(WFloat);
+
+// The wide varyings from their floats, member by member (a WVec3 takes three).
+template <class WV, int N, std::size_t... I>
+WV wide_from_floats(const std::array<WFloat, std::size_t(N) + 1>& f, std::index_sequence<I...>) {
+  using Members = decltype(member_types(std::declval<WV&>()));
+  constexpr std::array<int, sizeof...(I)> sizes{floats_in<std::remove_cvref_t<std::tuple_element_t<I, Members>>>...};
+  [[maybe_unused]] constexpr auto offset = [sizes](std::size_t k) {
+    int o = 0;
+    for (std::size_t j = 0; j < k; ++j) o += sizes[j];
+    return o;
+  };
+  [[maybe_unused]] const auto make = [&f]<class M>(std::type_identity<M>, int o) {
+    if constexpr (std::is_same_v<M, WFloat>) return f[std::size_t(o)];
+    else if constexpr (std::is_same_v<M, WVec2>) return M{f[std::size_t(o)], f[std::size_t(o) + 1]};
+    else if constexpr (std::is_same_v<M, WVec3>) return M{f[std::size_t(o)], f[std::size_t(o) + 1], f[std::size_t(o) + 2]};
+    else return M{f[std::size_t(o)], f[std::size_t(o) + 1], f[std::size_t(o) + 2], f[std::size_t(o) + 3]};
+  };
+  return WV{make(std::type_identity<std::remove_cvref_t<std::tuple_element_t<I, Members>>>{}, offset(I))...};
+}
+
+}  // namespace detail
+
+template <class V, class WV>
+WV WideFragment<V, WV>::make(const WideFloats& f) const {
+  return detail::wide_from_floats<WV, N>(f, std::make_index_sequence<detail::count_members<WV>()>{});
+}
+
+// varying_derivatives() per lane: the same g, D, Σ g q and quotient; a lane whose result is
+// not finite takes the scalar function (its double path).
+template <class V, class WV>
+WV WideFragment<V, WV>::derivative(int axis, const WMask& lanes) const {
+  const Triangle<N>& t = *triangle_;
+  counters().varying_floats_interpolated += std::uint64_t(stdx::popcount(lanes)) * N;
+  WideFloats out{};
+  if (mode_ == Interpolation::flat) return make(out);
+  float g[3];
+  for (int i = 0; i < 3; ++i)
+    g[i] = float(double(axis == 0 ? t.edges[i].a : t.edges[i].b) * double(kSubpixelScale) / double(t.area2));
+  WFloat dmu1(g[1]), dmu2(g[2]);
+  if (mode_ == Interpolation::perspective) {
+    const WFloat d = lambda_[0] * t.q[0] + lambda_[1] * t.q[1] + lambda_[2] * t.q[2];
+    const float dd = g[0] * t.q[0] + g[1] * t.q[1] + g[2] * t.q[2];
+    dmu1 = (t.q[1] * g[1] - mu_[1] * dd) / d;
+    dmu2 = (t.q[2] * g[2] - mu_[2] * dd) / d;
+  }
+  WMask finite(true);
+  for (int k = 0; k < N; ++k) {
+    out[std::size_t(k)] = dmu1 * t.varying_deltas[0][std::size_t(k)] + dmu2 * t.varying_deltas[1][std::size_t(k)];
+    finite = finite && isfinite(out[std::size_t(k)]);
+  }
+  const WMask odd = lanes && !finite;
+  if (any_of(odd)) [[unlikely]]
+    for (int lane = 0; lane < kWideLanes; ++lane)
+      if (odd[std::size_t(lane)]) {
+        const vec3 l(lambda_[0][lane], lambda_[1][lane], lambda_[2][lane]), m(mu_[0][lane], mu_[1][lane], mu_[2][lane]);
+        const Floats<N> d = varying_derivatives(t, l, m, mode_, axis);
+        for (int k = 0; k < N; ++k) out[std::size_t(k)][std::size_t(lane)] = d[std::size_t(k)];
+      }
+  return make(out);
+}
+
+// quad_derivatives() per lane: lanes 0 1 | 2 3 over 4 5 | 6 7, so along x lane i's pair is
+// (i & ~1, i | 1) and along y (i & 3, (i & 3) + 4). Where a lane is not regular or a
+// difference is not finite, the scalar function (its double path) for the active lanes.
+template <class V, class WV>
+WV WideFragment<V, WV>::quad_derivative(int axis, const WMask& lanes) const {
+  const Triangle<N>& t = *triangle_;
+  counters().varying_floats_interpolated += std::uint64_t(stdx::popcount(lanes)) * 2 * N;
+  WideFloats out{};
+  WMask finite(true);
+  for (int k = 0; k < N; ++k) {
+    const WFloat& v = floats_[std::size_t(k)];
+    const WFloat from([&](auto i) { return v[axis == 0 ? (int(i) & ~1) : (int(i) & 3)]; });
+    const WFloat to([&](auto i) { return v[axis == 0 ? (int(i) | 1) : (int(i) & 3) + 4]; });
+    out[std::size_t(k)] = to - from;
+    finite = finite && isfinite(out[std::size_t(k)]);
+  }
+  const WMask odd = lanes && (regular_ ? !finite : WMask(true));
+  if (any_of(odd)) [[unlikely]]
+    for (int lane = 0; lane < kWideLanes; ++lane)
+      if (odd[std::size_t(lane)]) {
+        const Floats<N> d = quad_derivatives(t, block.x + lane % 4, block.y + lane / 4, mode_, axis);
+        for (int k = 0; k < N; ++k) out[std::size_t(k)][std::size_t(lane)] = d[std::size_t(k)];
+      }
+  return make(out);
+}
+
+// A shader with a wide path: WideVaryings matching Varyings member for member, and
+// fragment(const WideFragment<Varyings, WideVaryings>&) returning WideColor.
+template <class Shader>
+concept has_wide_fragment = requires(const Shader& s) {
+  typename Shader::WideVaryings;
+  requires detail::wide_varyings_match<typename Shader::Varyings, typename Shader::WideVaryings>();
+  {
+    s.fragment(std::declval<const WideFragment<typename Shader::Varyings, typename Shader::WideVaryings>&>())
+  } -> std::same_as<WideColor>;
+};
+
+// A shader whose wide fragment() is there but wrong is told so: WideVaryings that do not match
+// Varyings, or a wide fragment() that does not return WideColor. One without a callable wide
+// fragment() (none, or hidden by a derived shader's own scalar fragment()) takes the scalar path.
+template <class Shader>
+consteval bool check_wide_fragment() {
+  if constexpr (requires { typename Shader::WideVaryings; }) {
+    static_assert(detail::wide_varyings_match<typename Shader::Varyings, typename Shader::WideVaryings>(),
+                  "WideVaryings must have Varyings' members in the same order, float as glass::WFloat and "
+                  "glm::vecN as glass::WVecN");
+    using Argument = WideFragment<typename Shader::Varyings, typename Shader::WideVaryings>;
+    if constexpr (requires(const Shader& s, const Argument& f) { s.fragment(f); })
+      static_assert(std::is_same_v<decltype(std::declval<const Shader&>().fragment(std::declval<const Argument&>())),
+                                   WideColor>,
+                    "the wide fragment(const glass::WideFragment<Varyings, WideVaryings>&) must return glass::WideColor");
+  }
+  return true;
+}
+
+inline WMask lanes_of(std::uint32_t bits) {
+  const WInt lane([](auto i) { return int(i); });
+  return WMask(((WInt(std::int32_t(bits)) >> lane) & 1) != 0);
+}
+inline std::uint32_t bits_of(const WMask& m) {
+  std::uint32_t bits = 0;
+  for (int i = 0; i < kWideLanes; ++i) bits |= std::uint32_t(m[std::size_t(i)]) << i;
+  return bits;
+}
+
+// E_i at the 8 lanes, each converted int64 to float as screen_barycentrics converts it.
+GLASS_INLINE_FRAGMENT inline WFloat edge_lanes(const QuadBlock& b, int i) {
+  return WFloat([&](auto lane) { return float(b.edge[std::size_t(i)][lane]); });
+}
+
+// One block through the wide path: per lane exactly process_fragment's steps and values
+// (screen_barycentrics, interpolate_depth, the depth test, varying_weights,
+// interpolate_varyings, the shader, the write), eight at a time.
+template <class Shader>
+GLASS_INLINE_FRAGMENT inline void process_block(RenderTarget& target, const Shader& shader,
+                                               const Triangle<varying_count<varyings_of<Shader>>>& t,
+                                               const QuadBlock& b, const DrawOptions& options, bool depth_test,
+                                               std::uint32_t primitive_id, DrawStats& stats) {
+  using V = varyings_of<Shader>;
+  using WV = typename Shader::WideVaryings;
+  constexpr int N = varying_count<V>;
+  stats.fragments_generated += std::uint64_t(std::popcount(b.covered));
+  const WFloat l0 = edge_lanes(b, 0) * t.inv_area2, l1 = edge_lanes(b, 1) * t.inv_area2,
+               l2 = edge_lanes(b, 2) * t.inv_area2;
+  const WFloat depth = clamp(t.z[0] + l1 * t.z_deltas[0] + l2 * t.z_deltas[1], WFloat(0.0f), WFloat(1.0f));
+  std::uint32_t passed = b.covered;
+  if (depth_test) {
+    // Read lane by lane, not through an array: a 32-byte load of eight 4-byte stores waits
+    // for them (store forwarding fails), which perf showed as a fifth of the block's time.
+    // Only covered lanes are read: a helper's pixel may be another tile's, another thread's.
+    const WFloat stored([&](auto lane) {
+      return (b.covered >> int(lane)) & 1u ? target.depth(b.x0 + int(lane) % 4, b.y0 + int(lane) / 4) : 0.0f;
+    });
+    passed &= bits_of(depth_passes(options.depth_compare, depth, stored));
+  }
+  if (!passed) return;
+  const int count = std::popcount(passed);
+  stats.fragments_depth_passed += std::uint64_t(count);
+  stats.fragments_shaded += std::uint64_t(count);
+
+  // varying_weights and interpolate_varyings, lane for lane
+  WideFragment<V, WV> f;
+  f.lambda_[0] = l0, f.lambda_[1] = l1, f.lambda_[2] = l2;
+  f.mode_ = options.interpolation;
+  auto& floats = f.floats_;
+  if (options.interpolation == Interpolation::flat) {
+    for (int k = 0; k < N; ++k) floats[std::size_t(k)] = WFloat(t.provoking[std::size_t(k)]);
+  } else {
+    WFloat m0 = l0, m1 = l1, m2 = l2;  // noperspective: μ = λ
+    if (options.interpolation == Interpolation::perspective) {
+      const WFloat r0 = l0 * t.q[0], r1 = l1 * t.q[1], r2 = l2 * t.q[2];
+      const WFloat sum = r0 + r1 + r2;
+      const WFloat inv = 1.0f / sum;
+      m0 = r0 * inv, m1 = r1 * inv, m2 = r2 * inv;
+      const WMask finite = isfinite(inv);
+      f.regular_ = all_of(finite && sum > 0.0f);
+      const std::uint32_t odd = passed & ~bits_of(finite);
+      if (odd) [[unlikely]] {  // varying_weights' double path, lane by lane
+        for (int lane = 0; lane < kBlockLanes; ++lane)
+          if ((odd >> lane) & 1u) {
+            const vec3 mu = varying_weights(t, vec3(l0[std::size_t(lane)], l1[std::size_t(lane)], l2[std::size_t(lane)]),
+                                            Interpolation::perspective);
+            m0[std::size_t(lane)] = mu[0], m1[std::size_t(lane)] = mu[1], m2[std::size_t(lane)] = mu[2];
+          }
+      }
+    }
+    f.mu_[0] = m0, f.mu_[1] = m1, f.mu_[2] = m2;
+    for (int k = 0; k < N; ++k)
+      floats[std::size_t(k)] = t.varyings[0][std::size_t(k)] + m1 * t.varying_deltas[0][std::size_t(k)] +
+                               m2 * t.varying_deltas[1][std::size_t(k)];
+  }
+  f.block = {b.x0, b.y0};
+  f.active = lanes_of(passed);
+  f.position.x = WFloat([&](auto i) { return float(b.x0 + int(i) % 4) + 0.5f; });
+  f.position.y = WFloat([&](auto i) { return float(b.y0 + int(i) / 4) + 0.5f; });
+  f.depth = depth;
+  f.front_facing = t.front_facing;
+  f.varyings = detail::wide_from_floats<WV, N>(floats, std::make_index_sequence<detail::count_members<WV>()>{});
+  f.primitive_id = primitive_id;
+  f.triangle_ = &t;
+  const WideColor out = shader.fragment(f);
+  const std::uint32_t discarded = passed & bits_of(out.discarded);
+  stats.fragments_discarded += std::uint64_t(std::popcount(discarded));
+  const std::uint32_t written = passed & ~discarded;
+  alignas(32) float c[4][kBlockLanes];
+  store_lanes(out.color.x, c[0]), store_lanes(out.color.y, c[1]), store_lanes(out.color.z, c[2]),
+      store_lanes(out.color.w, c[3]);
+  alignas(32) float z[kBlockLanes];
+  store_lanes(depth, z);
+  for (int lane = 0; lane < kBlockLanes; ++lane) {
+    if (!((written >> lane) & 1u)) continue;
+    const int x = b.x0 + lane % 4, y = b.y0 + lane / 4;
+    vec4& o = target.color(x, y);
+    o.r = c[0][lane], o.g = c[1][lane], o.b = c[2][lane], o.a = c[3][lane];
+    if (depth_test && options.depth_write) target.depth(x, y) = z[lane];
+  }
+}
+
+}  // namespace glass

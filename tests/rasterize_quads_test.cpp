@@ -1,0 +1,84 @@
+// rasterizer/pipeline/rasterize_quads.hpp against rasterize_halfspace.hpp, the reference:
+// on the same set-up triangle and rectangle the covered lanes of the 4x2 blocks are exactly
+// the pixels the half-space rasterizer emits, with exactly its edge values; every lane's
+// edge values (helpers too) are the edge functions at that lane's pixel centre; blocks are
+// aligned (x a multiple of 4, y of 2), each emitted once, each with a covered lane.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <set>
+#include <tuple>
+#include <vector>
+
+#include "glass.hpp"
+#include "pipeline/rasterize_quads.hpp"
+
+namespace {
+
+using glass::EdgeValues;
+using glass::Rect;
+using glass::Triangle;
+
+constexpr std::int64_t kS = glass::kSubpixelScale;
+using Pixel = std::tuple<int, int, std::int64_t, std::int64_t, std::int64_t>;
+
+std::vector<Pixel> halfspace(const Triangle<0>& t, const Rect& rect) {
+  std::vector<Pixel> out;
+  glass::rasterize_halfspace(t, rect, [&](int x, int y, const EdgeValues& e) { out.emplace_back(x, y, e[0], e[1], e[2]); });
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::vector<Pixel> quads(const Triangle<0>& t, const Rect& rect, int& blocks) {
+  std::vector<Pixel> out;
+  std::set<std::pair<int, int>> seen;
+  blocks = 0;
+  glass::rasterize_quads(t, rect, [&](const glass::QuadBlock& b) {
+    ++blocks;
+    EXPECT_EQ(b.x0 % 4, 0);
+    EXPECT_EQ(((b.y0 % 2) + 2) % 2, 0);
+    EXPECT_NE(b.covered, 0u);
+    EXPECT_TRUE(seen.insert({b.x0, b.y0}).second) << "block (" << b.x0 << ", " << b.y0 << ") emitted twice";
+    for (int lane = 0; lane < glass::kBlockLanes; ++lane) {
+      const int x = b.x0 + lane % 4, y = b.y0 + lane / 4;
+      for (int i = 0; i < 3; ++i)
+        ASSERT_EQ(b.edge[std::size_t(i)][std::size_t(lane)], t.edges[std::size_t(i)].at(x * kS + kS / 2, y * kS + kS / 2))
+            << "lane " << lane << " edge " << i;
+      if ((b.covered >> lane) & 1u)
+        out.emplace_back(x, y, b.edge[0][std::size_t(lane)], b.edge[1][std::size_t(lane)], b.edge[2][std::size_t(lane)]);
+    }
+  });
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(RasterizeQuads, CoversExactlyTheHalfSpacePixelsWithTheirEdgeValues) {
+  std::mt19937 rng(16);
+  std::uniform_real_distribution<float> ndc(-1.2f, 1.2f), unit(0, 1), tiny(-0.01f, 0.01f);
+  const Rect target{0, 0, 203, 157};
+  int triangles = 0, blocks_total = 0;
+  std::size_t pixels = 0;
+  for (int i = 0; i < 4000; ++i) {
+    glass::vec4 a(ndc(rng), ndc(rng), 0.5f, 1), b(ndc(rng), ndc(rng), 0.5f, 1), c(ndc(rng), ndc(rng), 0.5f, 1);
+    if (i % 3 == 1) b = a + glass::vec4(tiny(rng), tiny(rng), 0, 0), c = a + glass::vec4(tiny(rng), tiny(rng), 0, 0);
+    if (i % 3 == 2) c = a + (b - a) * unit(rng) + glass::vec4(tiny(rng) * 0.1f, 0, 0, 0);  // a sliver
+    Triangle<0> t;
+    if (glass::setup_triangle<0>({a, {}}, {b, {}}, {c, {}}, {}, target, glass::Cull::none, t) != glass::SetupResult::ok)
+      continue;
+    ++triangles;
+    // The whole target, odd tiles (as DrawOptions::tile_size allows), a scissor at odd offsets.
+    const int x0 = int(unit(rng) * 150), y0 = int(unit(rng) * 120);
+    for (const Rect& r : {target, Rect{x0, y0, x0 + 5, y0 + 5}, Rect{x0, y0, x0 + 13, y0 + 7}, Rect{x0 + 1, y0 + 3, 203, 157}}) {
+      int blocks = 0;
+      const std::vector<Pixel> h = halfspace(t, r), q = quads(t, r, blocks);
+      ASSERT_EQ(h, q) << "triangle " << i << ", rect [" << r.x0 << ", " << r.x1 << ") x [" << r.y0 << ", " << r.y1 << ")";
+      pixels += h.size(), blocks_total += blocks;
+    }
+  }
+  EXPECT_GT(triangles, 3000);
+  EXPECT_GT(pixels, 100000u);
+  EXPECT_GT(blocks_total, 0);
+}
+
+}  // namespace

@@ -1,0 +1,289 @@
+// rasterizer/pipeline/wide_fragment: the wide path gives the scalar path's bits. Every
+// comparison is raw: colour and depth buffers as bits, DrawStats, SimulationCounters.
+// The scalar path (ShadingPath::scalar) is the reference; each case draws both ways.
+#include <atomic>
+#include <cstring>
+#include <filesystem>
+#include <random>
+
+#include "hard_cases.hpp"
+#include "test_util.hpp"
+
+namespace {
+
+using glass::DrawOptions;
+using glass::ShadingPath;
+using glass::vec3;
+using glass::vec4;
+
+struct Buffers {
+  std::vector<float> color, depth;
+  glass::DrawStats stats;
+  glass::SimulationCounters counters;
+};
+
+constexpr int kWidth = 160, kHeight = 120;
+
+// Draws `draws` times; with CompareOp::equal the first draw uses less, so that the second
+// meets depths to be equal to (ties at every pixel of every triangle drawn twice).
+template <class Shader, class Vertex>
+Buffers draw(const std::vector<Vertex>& vertices, const std::vector<std::uint32_t>& indices, const Shader& shader,
+             DrawOptions options, ShadingPath path, int draws = 1) {
+  glass::RenderTarget target(kWidth, kHeight);
+  target.clear(vec4(0, 0, 0, 1), options.depth_compare == glass::CompareOp::greater ? 0.0f : 1.0f);
+  options.shading = path;
+  const glass::SimulationCounters before = glass::counters();
+  Buffers b;
+  for (int i = 0; i < draws; ++i) {
+    DrawOptions o = options;
+    if (i == 0 && draws > 1 && o.depth_compare == glass::CompareOp::equal) o.depth_compare = glass::CompareOp::less;
+    b.stats += glass::draw(target, vertices, indices, shader, o);
+  }
+  b.counters = glass::counters() - before;
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x) {
+      const vec4 c = target.color(x, y);
+      b.color.insert(b.color.end(), {c.r, c.g, c.b, c.a});
+      b.depth.push_back(target.depth(x, y));
+    }
+  return b;
+}
+
+bool same_bits(const std::vector<float>& a, const std::vector<float>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
+}
+
+std::string first_difference(const std::vector<float>& a, const std::vector<float>& b, int per_pixel) {
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (std::memcmp(&a[i], &b[i], sizeof(float)) != 0) {
+      const std::size_t p = i / std::size_t(per_pixel);
+      return "pixel (" + std::to_string(p % kWidth) + ", " + std::to_string(p / kWidth) + ") component " +
+             std::to_string(i % std::size_t(per_pixel)) + ": scalar " + std::to_string(a[i]) + ", wide " +
+             std::to_string(b[i]);
+    }
+  return "";
+}
+
+void expect_identical(const Buffers& scalar, const Buffers& wide) {
+  EXPECT_TRUE(same_bits(scalar.color, wide.color)) << "colour: " << first_difference(scalar.color, wide.color, 4);
+  EXPECT_TRUE(same_bits(scalar.depth, wide.depth)) << "depth: " << first_difference(scalar.depth, wide.depth, 1);
+  EXPECT_EQ(scalar.stats, wide.stats);
+  EXPECT_EQ(scalar.counters, wide.counters);
+}
+
+// The hard-case scene's options, each with several thread counts and tile sizes for the wide path.
+const std::pair<const char*, DrawOptions> kHardCaseOptions[] = {
+    {"less", {}},
+    {"less_equal", {.depth_compare = glass::CompareOp::less_equal}},
+    {"greater, back faces culled", {.cull = glass::Cull::back, .depth_compare = glass::CompareOp::greater}},
+    {"equal (depth ties)", {.depth_compare = glass::CompareOp::equal}},
+    {"no depth write", {.depth_write = false}},
+    {"no depth test", {.depth_test = false}},
+    {"noperspective", {.interpolation = glass::Interpolation::noperspective}},
+    {"flat", {.interpolation = glass::Interpolation::flat}},
+    {"4 subpixel bits", {.subpixel_bits = 4}},
+    {"viewport and scissor off the origin, odd", {.viewport = glass::Rect{-17, 9, 150, 131}, .scissor = glass::Rect{5, 3, 141, 100}}},
+};
+
+TEST(WideFragment, TheHardCaseSceneGivesTheScalarBitsInEveryMode) {
+  for (const unsigned seed : {8u, 9u}) {
+    const hard_cases_scene::Scene scene = hard_cases_scene::hard_cases(seed);
+    for (const auto& [name, options] : kHardCaseOptions) {
+      SCOPED_TRACE(std::string(name) + ", seed " + std::to_string(seed));
+      DrawOptions o = options;
+      o.threads = 1;
+      const Buffers scalar = draw(scene.vertices, scene.indices, hard_cases_scene::HardCaseShader{}, o, ShadingPath::scalar, 2);
+      EXPECT_GT(scalar.stats.fragments_shaded, 0u);
+      for (const auto& [threads, tile] : {std::pair{1, 64}, {2, 4}, {2, 5}, {3, 13}, {2, 128}}) {
+        SCOPED_TRACE("threads " + std::to_string(threads) + ", tile " + std::to_string(tile));
+        o.threads = threads, o.tile_size = tile;
+        expect_identical(scalar, draw(scene.vertices, scene.indices, hard_cases_scene::HardCaseShader{}, o,
+                                      ShadingPath::wide, 2));
+      }
+    }
+  }
+}
+
+// Random lit meshes: slivers, tiny and large triangles, normals of every length (zero
+// included), point lights on the surface, behind it and far away, every specular model and
+// shininess 0 to 2048.
+struct LitScene {
+  std::vector<glass::MeshVertex> vertices;
+  std::vector<std::uint32_t> indices;
+  glass::Lights lights;
+  glass::Material material;
+  glm::mat4 view_projection{1};
+};
+
+LitScene random_lit_scene(unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> pos(-1.5f, 1.5f), unit(0, 1), small(-0.02f, 0.02f);
+  LitScene s;
+  const auto vertex = [&](vec3 p) {
+    glass::MeshVertex v;
+    v.position = p;
+    const float kind = unit(rng);
+    v.normal = kind < 0.05f ? vec3(0) : kind < 0.1f ? vec3(1e-25f, 0, 0) : kind < 0.15f ? vec3(3e20f, -1e20f, 0)
+                                                                       : vec3(pos(rng), pos(rng), pos(rng));
+    return v;
+  };
+  const auto add = [&](vec3 a, vec3 b, vec3 c) {
+    for (const vec3 p : {a, b, c}) {
+      s.indices.push_back(std::uint32_t(s.vertices.size()));
+      s.vertices.push_back(vertex(p));
+    }
+  };
+  for (int i = 0; i < 300; ++i) add(vec3(pos(rng), pos(rng), pos(rng)), vec3(pos(rng), pos(rng), pos(rng)),
+                                    vec3(pos(rng), pos(rng), pos(rng)));
+  for (int i = 0; i < 300; ++i) {  // slivers and tiny triangles
+    const vec3 a(pos(rng), pos(rng), pos(rng));
+    const vec3 b = i % 2 ? a + vec3(small(rng), small(rng), 0) : vec3(pos(rng), pos(rng), pos(rng));
+    add(a, b, a + vec3(small(rng), small(rng), small(rng)));
+  }
+  s.lights.ambient = vec3(0.05f, 0.07f, 0.1f);
+  s.lights.points.push_back({vec3(2, 2, 3), vec3(1, 0.9f, 0.8f), 1.0f, 0.1f, 0.02f});
+  s.lights.points.push_back({s.vertices[7].position, vec3(0.5f, 0.5f, 1)});  // on the surface: d = 0 at a vertex
+  s.lights.points.push_back({vec3(0, 0, -30), vec3(0.3f), 0.0f, 0.0f, 0.0f});  // no attenuation terms: k = 0
+  s.lights.directionals.push_back({vec3(-1, -1, -1), vec3(0.2f, 0.3f, 0.2f)});
+  s.lights.directionals.push_back({vec3(0), vec3(0.1f)});  // no direction
+  s.material.diffuse = vec3(unit(rng), unit(rng), unit(rng));
+  s.material.specular = vec3(0.6f);
+  s.view_projection = glm::perspective(1.0f, float(kWidth) / kHeight, 0.1f, 20.0f) *
+                      glm::lookAt(vec3(0.3f, 0.2f, 3.5f), vec3(0), vec3(0, 1, 0));
+  return s;
+}
+
+template <class Shader>
+Shader lit_shader(const LitScene& s, glass::Specular model, float shininess) {
+  Shader shader;
+  shader.view_projection = s.view_projection;
+  shader.lights = &s.lights;
+  shader.material = s.material;
+  shader.material.specular_model = model;
+  shader.material.shininess = shininess;
+  shader.eye = vec3(0.3f, 0.2f, 3.5f);
+  return shader;
+}
+
+template <class Shader>
+void expect_lit_scenes_identical() {
+  for (const unsigned seed : {1u, 2u, 3u}) {
+    const LitScene s = random_lit_scene(seed);
+    for (const glass::Specular model : {glass::Specular::none, glass::Specular::phong, glass::Specular::blinn_phong})
+      for (const float shininess : {0.0f, 1.0f, 7.5f, 32.0f, 2048.0f}) {
+        SCOPED_TRACE("seed " + std::to_string(seed) + ", specular model " + std::to_string(int(model)) +
+                     ", shininess " + std::to_string(shininess));
+        const Shader shader = lit_shader<Shader>(s, model, shininess);
+        const Buffers scalar = draw(s.vertices, s.indices, shader, {.threads = 1}, ShadingPath::scalar);
+        EXPECT_GT(scalar.stats.fragments_shaded, 10000u);
+        expect_identical(scalar, draw(s.vertices, s.indices, shader, {.threads = 1}, ShadingPath::wide));
+        expect_identical(scalar, draw(s.vertices, s.indices, shader, {.threads = 2, .tile_size = 16}, ShadingPath::wide));
+        if (model != glass::Specular::none) break;  // the lobe's exponent matters only with a lobe
+      }
+  }
+}
+
+TEST(WideFragment, PhongShaderGivesTheScalarBits) { expect_lit_scenes_identical<glass::PhongShader>(); }
+TEST(WideFragment, GouraudShaderGivesTheScalarBits) { expect_lit_scenes_identical<glass::GouraudShader>(); }
+TEST(WideFragment, FlatShaderGivesTheScalarBits) { expect_lit_scenes_identical<glass::FlatShader>(); }
+
+// Every scene file in examples/scenes through render(), both ways: the scene layer's
+// variants (untextured ones wide, textured ones scalar), at two threads.
+TEST(WideFragment, EverySceneFileRendersTheSameBothWays) {
+  int scenes = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(GLASS_SCENES_DIR)) {
+    if (entry.path().extension() != ".json") continue;
+    SCOPED_TRACE(entry.path().string());
+    const glass::Scene scene = glass::load_scene(entry.path().string());
+    glass::RenderOptions options{.width = 160, .height = 120, .threads = 2};
+    options.shading = ShadingPath::scalar;
+    const glass::RenderResult scalar = glass::render(scene, options);
+    options.shading = ShadingPath::wide;
+    const glass::RenderResult wide = glass::render(scene, options);
+    ASSERT_EQ(scalar.image.width, wide.image.width);
+    bool same = true;
+    for (int y = 0; y < scalar.image.height; ++y)
+      for (int x = 0; x < scalar.image.width; ++x)
+        same = same && std::memcmp(&scalar.image.at(x, y), &wide.image.at(x, y), sizeof(vec4)) == 0;
+    EXPECT_TRUE(same);
+    EXPECT_EQ(scalar.stats, wide.stats);
+    glass::SimulationCounters a = scalar.counters, b = wide.counters;
+    EXPECT_EQ(a, b);
+    ++scenes;
+  }
+  EXPECT_GE(scenes, 5);
+}
+
+// The contract's own example (wide_fragment.hpp's header), and a user shader with only a
+// scalar fragment(): the first takes the wide path when asked, the second never does.
+std::atomic<int> wide_calls{0};
+struct NormalColour {
+  struct Varyings {
+    vec3 normal;
+  };
+  struct WideVaryings {
+    glass::WVec3 normal;
+  };
+  glm::mat4 view_projection{1};
+  glass::VertexOut<Varyings> vertex(const glass::MeshVertex& in) const {
+    return {view_projection * vec4(in.position, 1), {in.normal}};
+  }
+  std::optional<vec4> fragment(const glass::Fragment<Varyings>& f) const {
+    return vec4(glm::normalize(f.varyings.normal) * 0.5f + 0.5f, 1.0f);
+  }
+  glass::WideColor fragment(const glass::WideFragment<Varyings, WideVaryings>& f) const {
+    ++wide_calls;
+    // glm::normalize is v * inversesqrt(dot(v, v)), inversesqrt 1 / sqrt: the same here.
+    const glass::WFloat inv = 1.0f / glass::stdx::sqrt(glass::dot(f.varyings.normal, f.varyings.normal));
+    const glass::WVec3 n = f.varyings.normal * inv;
+    return {glass::WVec4(n * glass::WFloat(0.5f) + glass::WVec3(vec3(0.5f)), 1.0f)};
+  }
+};
+static_assert(glass::has_wide_fragment<NormalColour>);
+static_assert(!glass::has_wide_fragment<glass::LitTextureShader>);
+
+TEST(WideFragment, AUserShaderWithAWideFragmentAgreesInOneLine) {
+  NormalColour shader;
+  shader.view_projection = glm::perspective(1.0f, 1.0f, 0.1f, 10.0f) * glm::lookAt(vec3(0, 0, 3), vec3(0), vec3(0, 1, 0));
+  const glass::Mesh sphere = glass::make_uv_sphere(24, 12);
+  wide_calls = 0;
+  EXPECT_EQ(glass::wide_scalar_difference(sphere, shader), "");
+  EXPECT_GT(wide_calls, 100);  // the wide path ran
+}
+
+// A wide fragment() that gets one lane wrong is caught, with the pixel named.
+struct OffByOneLane : NormalColour {
+  using NormalColour::fragment;
+  glass::WideColor fragment(const glass::WideFragment<Varyings, WideVaryings>& f) const {
+    glass::WideColor c = NormalColour::fragment(f);
+    c.color.x[5] = std::nextafter(float(c.color.x[5]), 2.0f);
+    return c;
+  }
+};
+
+TEST(WideFragment, AWideFragmentThatDiffersIsCaughtAtItsPixel) {
+  OffByOneLane shader;
+  shader.view_projection = glm::perspective(1.0f, 1.0f, 0.1f, 10.0f) * glm::lookAt(vec3(0, 0, 3), vec3(0), vec3(0, 1, 0));
+  const std::string d = glass::wide_scalar_difference(glass::make_uv_sphere(24, 12), shader);
+  EXPECT_NE(d.find("pixel ("), std::string::npos) << d;
+}
+
+TEST(WideFragment, TheSingleThreadedModeAndTracesKeepTheScalarPath) {
+  NormalColour shader;
+  shader.view_projection = glm::perspective(1.0f, 1.0f, 0.1f, 10.0f) * glm::lookAt(vec3(0, 0, 3), vec3(0), vec3(0, 1, 0));
+  const glass::Mesh sphere = glass::make_uv_sphere(24, 12);
+  glass::RenderTarget target(64, 64);
+  wide_calls = 0;
+  glass::draw(target, sphere, shader, {.threads = 1});  // automatic: the single-threaded mode is scalar
+  EXPECT_EQ(wide_calls, 0);
+  glass::PixelTrace trace{.pixel = {32, 32}};
+  glass::draw(target, sphere, shader, {.threads = 2, .shading = ShadingPath::wide, .trace = &trace});
+  EXPECT_EQ(wide_calls, 0);
+  glass::draw(target, sphere, shader, {.threads = 2, .rasterizer = glass::Rasterizer::scanline});
+  EXPECT_EQ(wide_calls, 0);
+  target.clear(vec4(0, 0, 0, 1), 1.0f);  // (the draws above left the sphere's depth: nothing would pass)
+  glass::draw(target, sphere, shader, {.threads = 2});  // automatic with threads: wide
+  EXPECT_GT(wide_calls, 0);
+}
+
+}  // namespace
