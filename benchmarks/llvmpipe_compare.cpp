@@ -192,9 +192,11 @@ GlRun run_llvmpipe(const StandardScene& scene, int threads, glass::bench::GlColo
 }
 
 // Median ms per frame of clear + draw, as GlRenderer::time_ms_per_frame.
-double time_glass(const StandardScene& scene, glass::RenderTarget& target, int threads, const Options& o) {
+double time_glass(const StandardScene& scene, glass::RenderTarget& target, int threads, const Options& o,
+                  glass::ShadingPath shading = glass::ShadingPath::wide) {
   glass::DrawOptions options;
   options.threads = threads;
+  options.shading = shading;
   for (int i = 0; i < o.warmup; ++i) glass::bench::draw_standard_scene(scene, target, options);
   std::vector<double> ms;
   for (int i = 0; i < o.frames; ++i) {
@@ -249,6 +251,7 @@ int main(int argc, char** argv) {
           for (int t : o.threads)
             h += pad((color == glass::bench::GlColorBuffer::rgba32f ? "lp32f@" : "lp8@") + std::to_string(t), 9);
         for (int t : o.threads) h += pad("ratio@" + std::to_string(t), 9);
+        h += pad("scalar@1", 9) + pad("wide x", 7);
         h += pad("PSNR dB", 9) + pad(">1 lvl", 9) + pad(">8 lvl", 9);
         std::cout << h << "\n" << std::string(h.size(), '-') << "\n";
         header_printed = true;
@@ -275,6 +278,12 @@ int main(int argc, char** argv) {
         for (const std::vector<GlRun>& runs : gl) best = std::min(best, runs[k].ms);
         row += pad(fixed(glass_ms[k] / best, 2), 9);
       }
+      // The scalar path at one thread, and how many times faster the wide path is there.
+      const double scalar_ms = time_glass(scene, target, 1, o, glass::ShadingPath::scalar);
+      glass_deterministic = glass_deterministic && target.image().pixels == glass_image.pixels;
+      const auto one = std::find(o.threads.begin(), o.threads.end(), 1);
+      row += pad(fixed(scalar_ms, 2), 9) +
+             pad(one == o.threads.end() ? "-" : fixed(scalar_ms / glass_ms[std::size_t(one - o.threads.begin())], 2), 7);
       row += pad(std::isinf(a.psnr_db) ? "inf" : fixed(a.psnr_db, 1), 9);
       row += pad(fixed(100 * a.share_over_1, 2) + "%", 9) + pad(fixed(100 * a.share_over_8, 2) + "%", 9);
       if (!glass_deterministic) row += "  (Glass's image differs between thread counts!)";
@@ -287,7 +296,9 @@ int main(int argc, char** argv) {
         glass::save_image(dir / (name + "_diff.png"), glass::bench::difference_image(glass_image, gl[0][0].image));
       }
     }
-    std::cout << "ratio = Glass ms / llvmpipe ms at the same thread count, llvmpipe's faster colour buffer (below 1:\n"
+    std::cout << "Glass@T = the wide path (DrawOptions::shading = wide; the scalar path for a shader without a wide\n"
+                 "fragment()); scalar@1 = the scalar path at one thread; wide x = scalar@1 / Glass@1.\n"
+                 "ratio = Glass ms / llvmpipe ms at the same thread count, llvmpipe's faster colour buffer (below 1:\n"
                  "Glass is faster). Agreement over 8-bit sRGB RGB of the first thread count's images (llvmpipe's first\n"
                  "colour buffer); >N lvl = share of pixels whose largest channel difference exceeds N levels.\n";
     rusage self{}, children{};

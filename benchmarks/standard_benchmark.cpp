@@ -1,7 +1,10 @@
 // The standard scenes (standard_scenes.hpp) at 1920x1080, at 1 and 2 threads:
 //   build/release/benchmarks/glass_benchmarks --benchmark_filter=BM_Standard
-// Each iteration is one frame, with the half-space or the scanline rasterizer: clear + draw into a target allocated once. The time is ms per
-// frame; fragments/s counts fragment() calls, triangles/s the mesh's triangles.
+// Each iteration is one frame, clear + draw into a target allocated once, by one of three paths
+// (the same image): path:0 the scalar path with the half-space rasterizer, path:1 the scalar path
+// with the scanline rasterizer, path:2 the wide path (4x2 blocks in SIMD lanes; the scalar path for
+// a shader without a wide fragment()). The time is ms per frame; fragments/s counts fragments
+// shaded, triangles/s the mesh's triangles.
 #include <benchmark/benchmark.h>
 
 #include <map>
@@ -24,7 +27,8 @@ void run_standard(benchmark::State& state, const std::string& name) {
   glass::RenderTarget target(s.width, s.height);
   glass::DrawOptions options;
   options.threads = int(state.range(0));
-  options.rasterizer = state.range(1) ? glass::Rasterizer::scanline : glass::Rasterizer::halfspace;
+  options.rasterizer = state.range(1) == 1 ? glass::Rasterizer::scanline : glass::Rasterizer::halfspace;
+  options.shading = state.range(1) == 2 ? glass::ShadingPath::wide : glass::ShadingPath::scalar;
   glass::DrawStats stats = glass::bench::draw_standard_scene(s, target, options);  // warm-up: builds the mip chains
   for (auto _ : state) {
     stats = glass::bench::draw_standard_scene(s, target, options);
@@ -36,14 +40,13 @@ void run_standard(benchmark::State& state, const std::string& name) {
       benchmark::Counter(double(stats.triangles_in), benchmark::Counter::kIsIterationInvariantRate);
 }
 
-// BM_Standard_<scene>/threads:T/scanline:S, e.g. BM_Standard_SpherePhongTrilinear/threads:1/scanline:0
-// (scanline:1 draws with Rasterizer::scanline instead of the half-space rasterizer: the same image).
+// BM_Standard_<scene>/threads:T/path:P, e.g. BM_Standard_QuadPhong/threads:1/path:2 (the wide path).
 const bool registered = [] {
   for (const std::string& name : glass::bench::standard_scene_names())
     benchmark::RegisterBenchmark(("BM_Standard_" + name).c_str(),
                                  [name](benchmark::State& state) { run_standard(state, name); })
-        ->ArgsProduct({{1, 2}, {0, 1}})
-        ->ArgNames({"threads", "scanline"})
+        ->ArgsProduct({{1, 2}, {0, 1, 2}})
+        ->ArgNames({"threads", "path"})
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
   return true;

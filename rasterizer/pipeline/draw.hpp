@@ -1,6 +1,7 @@
 // draw<Shader>(): the whole pipeline, one stage a call, in the order of DESIGN.md's diagram.
 #pragma once
 
+#include <bit>
 #include <optional>
 #include <span>
 #include <type_traits>
@@ -164,12 +165,27 @@ void rasterize_and_shade(RenderTarget& target, const Shader& shader, const SetUp
   });
 }
 
+// A block with at most this many covered pixels goes through the scalar path pixel by pixel:
+// eight lanes cost about three scalar fragments (QuadPhong: 2.9x faster wide at 8 of 8), so a
+// tiny triangle's block of one to three pixels is cheaper one pixel at a time. The same bits
+// either way; only the time differs (benchmarks: Sphere400kPhong, triangles of ~5 pixels).
+inline constexpr int kWideMinCovered = 4;
+
 // The same, in 4x2 blocks through the wide path (wide_fragment.hpp): the same pixels, values and counts.
 template <class Shader, class V = varyings_of<Shader>>
 void rasterize_and_shade_wide(RenderTarget& target, const Shader& shader, const SetUpTriangle<varying_count<V>>& s,
                               const Rect& rect, const DrawOptions& options, bool depth_test, DrawStats& stats) {
   rasterize_quads(s.triangle, rect, [&](const QuadBlock& b) GLASS_INLINE_FRAGMENT {
-    process_block(target, shader, s.triangle, b, options, depth_test, s.primitive, stats);
+    if (std::popcount(b.covered) >= kWideMinCovered) {
+      process_block(target, shader, s.triangle, b, options, depth_test, s.primitive, stats);
+      return;
+    }
+    for (std::uint32_t bits = b.covered; bits; bits &= bits - 1) {
+      const int lane = std::countr_zero(bits);
+      const EdgeValues e{b.edge[0][std::size_t(lane)], b.edge[1][std::size_t(lane)], b.edge[2][std::size_t(lane)]};
+      process_fragment(target, shader, s.triangle, b.x0 + lane % kBlockWidth, b.y0 + lane / kBlockWidth, e, options,
+                       depth_test, s.primitive, stats, nullptr);
+    }
   });
 }
 

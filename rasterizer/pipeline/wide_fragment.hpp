@@ -277,7 +277,7 @@ GLASS_INLINE_FRAGMENT inline WFloat edge_lanes(const QuadBlock& b, int i) {
 // (screen_barycentrics, interpolate_depth, the depth test, varying_weights,
 // interpolate_varyings, the shader, the write), eight at a time.
 template <class Shader>
-GLASS_INLINE_FRAGMENT inline void process_block(RenderTarget& target, const Shader& shader,
+GLASS_FLATTEN_BLOCK inline void process_block(RenderTarget& target, const Shader& shader,
                                                const Triangle<varying_count<varyings_of<Shader>>>& t,
                                                const QuadBlock& b, const DrawOptions& options, bool depth_test,
                                                std::uint32_t primitive_id, DrawStats& stats) {
