@@ -81,6 +81,7 @@ inline void store_lanes(const WFloat& w, float* p) { w.copy_to(p, stdx::element_
 // mirrors scalar GLM code expression for expression computes its bits.
 struct WVec2 {
   WFloat x, y;
+  vec2 lane(int i) const { return {x[std::size_t(i)], y[std::size_t(i)]}; }
 };
 struct WVec3 {
   WFloat x, y, z;
@@ -101,6 +102,10 @@ struct WVec4 {
   vec4 lane(int i) const {
     return {x[std::size_t(i)], y[std::size_t(i)], z[std::size_t(i)], w[std::size_t(i)]};
   }
+  void set_lane(int i, const vec4& v) {
+    x[std::size_t(i)] = v.x, y[std::size_t(i)] = v.y, z[std::size_t(i)] = v.z, w[std::size_t(i)] = v.w;
+  }
+  WVec3 xyz() const { return {x, y, z}; }  // vec3(v)
 };
 
 inline WVec3 operator+(const WVec3& a, const WVec3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }

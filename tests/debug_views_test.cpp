@@ -96,7 +96,7 @@ const vec3 kNearFloor{0, 0, 3.5f}, kFarFloor{0, 0, -7};
 
 TEST(DebugViews, EveryViewRendersFiniteAndOpaque) {
   for (View v : {View::color, View::depth, View::normals, View::tangents, View::bitangents, View::handedness, View::uvs,
-                 View::mip_level, View::overdraw, View::triangle_ids, View::wireframe}) {
+                 View::mip_level, View::overdraw, View::triangle_ids, View::wireframe, View::quads}) {
     SCOPED_TRACE(view_name(v));
     const Image& image = view_image(v);
     ASSERT_EQ(image.width, kWidth);
@@ -272,6 +272,48 @@ TEST(DebugViews, OverdrawCountsFragmentsPerPixel) {
   }
   EXPECT_EQ(all.size(), colours.size());
   EXPECT_GE(colours.size(), 3u);
+}
+
+// The quads view counts, per pixel, the 2x2-quad lanes shaded over it: each quad a triangle
+// covers a pixel of puts one lane on each of its four pixels, helpers included. So a pixel
+// gets at least its fragments (overdraw's count) and the sum is four per (triangle, quad).
+TEST(DebugViews, QuadsCountLanesPerPixelHelpersIncluded) {
+  // One triangle around pixel (5, 7)'s centre only: its quad (4..5, 6..7) gets one lane each.
+  DebugViewShader shader;
+  shader.view = View::quads;
+  std::vector<std::uint32_t> lanes(16 * 16, 0);
+  shader.overdraw = &lanes;
+  shader.overdraw_width = 16, shader.overdraw_height = 16;
+  const auto ndc = [](float x, float y) { return vec3(x / 8.0f - 1.0f, 1.0f - y / 8.0f, 0.5f); };
+  Mesh tri;
+  for (const vec3 p : {ndc(5.2f, 7.2f), ndc(5.2f, 7.9f), ndc(5.9f, 7.2f)}) {
+    MeshVertex v;
+    v.position = p;
+    tri.vertices.push_back(v);
+  }
+  tri.indices = {0, 1, 2};
+  for (const int threads : {1, 2}) {
+    std::fill(lanes.begin(), lanes.end(), 0u);
+    RenderTarget target(16, 16);
+    const DrawStats stats = draw(target, tri, shader, DrawOptions{.threads = threads, .tile_size = 5});
+    ASSERT_EQ(stats.fragments_generated, 1u);
+    for (int y = 0; y < 16; ++y)
+      for (int x = 0; x < 16; ++x)
+        EXPECT_EQ(lanes[std::size_t(y * 16 + x)], (x / 2 == 2 && y / 2 == 3) ? 1u : 0u) << x << ", " << y;
+  }
+  // The debug scene: every pixel's lanes at least its fragments, and the total a multiple of 4.
+  const std::vector<int> counts = fragment_counts();
+  const Image& q = view_image(View::quads);
+  const Image& o = view_image(View::overdraw);
+  int more = 0;
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x) {
+      if (counts[std::size_t(y * kWidth + x)] > 0) {
+        EXPECT_NE(q.at(x, y), vec4(0, 0, 0, 1)) << x << ", " << y;
+      }
+      more += q.at(x, y) != o.at(x, y);
+    }
+  EXPECT_GT(more, 0);  // helper lanes make some pixels count more than their fragments
 }
 
 // The triangle ids render() numbers: the draw's primitive id plus the triangles of the objects before.

@@ -187,6 +187,29 @@ TEST(WideFragment, PhongShaderGivesTheScalarBits) { expect_lit_scenes_identical<
 TEST(WideFragment, GouraudShaderGivesTheScalarBits) { expect_lit_scenes_identical<glass::GouraudShader>(); }
 TEST(WideFragment, FlatShaderGivesTheScalarBits) { expect_lit_scenes_identical<glass::FlatShader>(); }
 
+// The lecture's lit-texture shader, its two uniforms on and off, on a textured sphere with
+// a point light inside it for some fragments (no direction: the scalar branch gives no diffuse).
+TEST(WideFragment, LitTextureShaderGivesTheScalarBits) {
+  glass::Image checker(64, 64);
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x) checker.at(x, y) = ((x / 8 + y / 8) % 2) ? vec4(0.9f, 0.8f, 0.2f, 1) : vec4(0.1f, 0.3f, 0.7f, 0.5f);
+  const glass::Texture texture(checker);
+  glass::LitTextureShader shader;
+  shader.view_projection = glm::perspective(1.0f, float(kWidth) / kHeight, 0.1f, 10.0f) *
+                           glm::lookAt(vec3(0.2f, 0.3f, 2.6f), vec3(0), vec3(0, 1, 0));
+  shader.point_lighting_location = vec3(0.3f, 0.2f, 0.9f);
+  shader.sampler = glass::Sampler2D{&texture, {}};
+  glass::Mesh sphere = glass::make_uv_sphere(48, 24);
+  for (const bool lighting : {true, false})
+    for (const bool textures : {true, false}) {
+      SCOPED_TRACE(std::string("lighting ") + (lighting ? "on" : "off") + ", textures " + (textures ? "on" : "off"));
+      shader.use_lighting = lighting, shader.use_textures = textures;
+      const Buffers scalar = draw(sphere.vertices, sphere.indices, shader, {.threads = 1}, ShadingPath::scalar);
+      EXPECT_GT(scalar.stats.fragments_shaded, 5000u);
+      expect_identical(scalar, draw(sphere.vertices, sphere.indices, shader, {.threads = 2}, ShadingPath::wide));
+    }
+}
+
 // Every scene file in examples/scenes through render(), both ways: the scene layer's
 // variants (untextured ones wide, textured ones scalar), at two threads.
 TEST(WideFragment, EverySceneFileRendersTheSameBothWays) {
@@ -240,7 +263,13 @@ struct NormalColour {
   }
 };
 static_assert(glass::has_wide_fragment<NormalColour>);
-static_assert(!glass::has_wide_fragment<glass::LitTextureShader>);
+struct ScalarOnly {
+  struct Varyings {};
+  glass::VertexOut<Varyings> vertex(const glass::MeshVertex& in) const { return {vec4(in.position, 1), {}}; }
+  std::optional<vec4> fragment(const glass::Fragment<Varyings>&) const { return vec4(1); }
+};
+static_assert(!glass::has_wide_fragment<ScalarOnly>);
+static_assert(glass::has_wide_fragment<glass::LitTextureShader>);
 
 TEST(WideFragment, AUserShaderWithAWideFragmentAgreesInOneLine) {
   NormalColour shader;

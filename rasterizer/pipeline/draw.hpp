@@ -69,9 +69,11 @@ GLASS_INLINE_FRAGMENT inline void process_fragment(RenderTarget& target, const S
   ++stats.fragments_generated;
   const vec3 lambda = screen_barycentrics(t, e);
   const float depth = interpolate_depth(t, lambda);
-  if (trace) [[unlikely]]
+  if (trace) [[unlikely]] {
     trace_coverage(*trace, t, e, lambda, depth, depth_test ? std::optional<float>(target.depth(x, y)) : std::nullopt,
                    options.interpolation);
+    trace->quad = quad_coverage(t, x, y);
+  }
   if (depth_test && !depth_passes(options.depth_compare, depth, target.depth(x, y))) {
     if (trace) [[unlikely]]
       trace->depth_passed = false;

@@ -140,6 +140,22 @@ std::array<double, N> varyings_at_wide(const Triangle<N>& t, int x, int y, Inter
   return out;
 }
 
+// Which pixels of the 2x2 quad that pixel (x, y) belongs to (the quad at even coordinates, as
+// a GPU shades them) the triangle covers: bit k for pixel ((x & ~1) + k % 2, (y & ~1) + k / 2).
+// The others are the quad's helper lanes: shaded for the differences, never written.
+template <int N>
+unsigned quad_coverage(const Triangle<N>& t, int x, int y) {
+  unsigned bits = 0;
+  for (int k = 0; k < 4; ++k) {
+    const std::int64_t cx = std::int64_t((x & ~1) + k % 2) * kSubpixelScale + kSubpixelScale / 2;
+    const std::int64_t cy = std::int64_t((y & ~1) + k / 2) * kSubpixelScale + kSubpixelScale / 2;
+    bool inside = true;
+    for (int i = 0; i < 3; ++i) inside = inside && t.edges[std::size_t(i)].at(cx, cy) >= t.edges[std::size_t(i)].min_inside;
+    bits |= unsigned(inside) << k;
+  }
+  return bits;
+}
+
 // GPU-style derivatives (GLSL's dFdxFine, dFdyFine): the difference across the 2x2 quad
 // that pixel (x, y) belongs to, along x (axis 0) or y (axis 1, downwards). Never NaN: where
 // the float difference is not finite it is taken again in double (±∞ only if it truly is).

@@ -55,6 +55,9 @@ struct Fragment {
   // not the triangle covers them.
   V dFdx_quad() const { return from_floats<V>(count(quad_derivatives(*triangle_, pixel.x, pixel.y, mode_, 0), 2)); }
   V dFdy_quad() const { return from_floats<V>(count(quad_derivatives(*triangle_, pixel.x, pixel.y, mode_, 1), 2)); }
+  // Which pixels of this pixel's 2x2 quad the triangle covers (interpolate.hpp's quad_coverage):
+  // bit k for pixel ((x & ~1) + k % 2, (y & ~1) + k / 2); the rest are helper lanes on a GPU.
+  unsigned quad_coverage() const { return glass::quad_coverage(*triangle_, pixel.x, pixel.y); }
   // The varyings of the triangle's first (provoking) vertex: GLSL's `flat` qualifier, for the
   // members a shader wants constant while others are interpolated.
   V flat() const { return from_floats<V>(triangle_->provoking); }

@@ -58,6 +58,13 @@ std::string PixelTrace::to_text() const {
       out << "  v" << i << "  clip " << vec(f.clip[std::size_t(i)]) << "  window " << vec(f.window[std::size_t(i)])
           << "  fixed (" << f.fixed[std::size_t(i)][0] << ", " << f.fixed[std::size_t(i)][1] << ")/256\n";
     out << "  edges E0 " << f.edges[0] << ", E1 " << f.edges[1] << ", E2 " << f.edges[2] << " (all inside)\n";
+    out << "  quad  ";
+    for (int k = 0; k < 4; ++k) {
+      const int qx = (pixel.x & ~1) + k % 2, qy = (pixel.y & ~1) + k / 2;
+      out << (k ? ", " : "") << "(" << qx << ", " << qy << ") "
+          << (qx == pixel.x && qy == pixel.y ? "this" : (f.quad >> k) & 1u ? "covered" : "helper");
+    }
+    out << "\n";
     out << "  barycentrics screen " << vec(f.screen_barycentrics) << ", perspective " << vec(f.perspective_barycentrics)
         << "\n";
     out << "  depth " << number(f.depth);
@@ -96,6 +103,10 @@ std::string PixelTrace::to_json() const {
                           {"fixed", {f.fixed[i][0], f.fixed[i][1]}}});
     o["vertices"] = vertices;
     o["edges"] = {f.edges[0], f.edges[1], f.edges[2]};
+    nlohmann::json quad = nlohmann::json::array();
+    for (int k = 0; k < 4; ++k)
+      quad.push_back({{"pixel", {(pixel.x & ~1) + k % 2, (pixel.y & ~1) + k / 2}}, {"covered", bool((f.quad >> k) & 1u)}});
+    o["quad"] = quad;
     o["screen_barycentrics"] = json_vec(&f.screen_barycentrics[0], 3);
     o["perspective_barycentrics"] = json_vec(&f.perspective_barycentrics[0], 3);
     o["depth"] = f.depth;

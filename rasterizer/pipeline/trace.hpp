@@ -34,6 +34,8 @@ struct FragmentTrace {
   std::array<std::array<std::int64_t, 2>, 3> fixed{};  // the snapped window vertices, in 1/256 pixel
   std::array<vec2, 3> window{};  // the same in pixels
   std::array<std::int64_t, 3> edges{};  // E0, E1, E2 at the pixel centre, in 1/256² pixel units
+  unsigned quad = 0;  // the pixel's 2x2 quad: bit k set where the triangle covers pixel
+                      // ((x & ~1) + k % 2, (y & ~1) + k / 2); the others are helper lanes
   vec3 screen_barycentrics{};           // λ: the edge values over twice the area
   vec3 perspective_barycentrics{};      // μ: λ weighted by 1/w (what varyings are interpolated with)
   float depth = 0;                      // the fragment's window depth

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <algorithm>
+#include <atomic>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <optional>
@@ -50,8 +52,8 @@ struct DebugViewShader {
   std::optional<Sampler2D> lod_texture;   // mip_level: the texture whose level is shown
   std::optional<Sampler2D> normal_map;    // normals: the mapped normal, for a normal-mapped material
   NormalMapConvention convention = NormalMapConvention::opengl;
-  std::vector<std::uint32_t>* overdraw = nullptr;  // overdraw: fragments per pixel
-  int overdraw_width = 0;
+  std::vector<std::uint32_t>* overdraw = nullptr;  // overdraw: fragments per pixel; quads: lanes per pixel
+  int overdraw_width = 0, overdraw_height = 0;
 
   VertexOut<Varyings> vertex(const MeshVertex& in) const {
     const vec4 world = model * vec4(in.position, 1.0f);
@@ -85,6 +87,23 @@ struct DebugViewShader {
       case View::overdraw:
         ++(*overdraw)[std::size_t(f.pixel.y) * std::size_t(overdraw_width) + std::size_t(f.pixel.x)];
         return std::nullopt;
+      case View::quads: {
+        // A GPU shades each 2x2 quad a triangle touches as four lanes, helpers included: the
+        // quad's first covered pixel (in the target) counts one lane on each of its four pixels.
+        // Atomic: with an odd tile size a quad's pixels may be another thread's.
+        const int x0 = f.pixel.x & ~1, y0 = f.pixel.y & ~1;
+        unsigned in_target = 0;
+        for (int k = 0; k < 4; ++k)
+          in_target |= unsigned(x0 + k % 2 < overdraw_width && y0 + k / 2 < overdraw_height) << k;
+        const unsigned covered = f.quad_coverage() & in_target;
+        if (std::countr_zero(covered) == (f.pixel.x & 1) + 2 * (f.pixel.y & 1))
+          for (int k = 0; k < 4; ++k)
+            if ((in_target >> k) & 1u)
+              std::atomic_ref<std::uint32_t>(
+                  (*overdraw)[std::size_t(y0 + k / 2) * std::size_t(overdraw_width) + std::size_t(x0 + k % 2)])
+                  .fetch_add(1, std::memory_order_relaxed);
+        return std::nullopt;
+      }
       case View::triangle_ids: return vec4(id_color(id_base + f.primitive_id), 1);
       case View::wireframe:  // the overlay pass: the edges, over the colour already drawn
         if (f.edge_distance() < 0.75f) return vec4(1, 1, 1, 1);

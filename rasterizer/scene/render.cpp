@@ -320,7 +320,8 @@ void draw_scene_materials(detail::RenderJob& job) {
 void draw_debug_view(detail::RenderJob& job, View view) {
   RenderTarget& target = *job.target;
   std::vector<std::uint32_t> overdraw;
-  if (view == View::overdraw) overdraw.assign(std::size_t(target.width()) * std::size_t(target.height()), 0);
+  const bool counts = view == View::overdraw || view == View::quads;  // a count per pixel, then a ramp
+  if (counts) overdraw.assign(std::size_t(target.width()) * std::size_t(target.height()), 0);
   std::uint32_t id_base = 0;
   for (std::size_t i = 0; i < job.objects.size(); ++i) {
     const detail::PreparedObject& o = job.objects[i];
@@ -339,8 +340,9 @@ void draw_debug_view(detail::RenderJob& job, View view) {
       shader.convention = o.object->material.normal_map_convention;
       shader.overdraw = &overdraw;
       shader.overdraw_width = target.width();
+      shader.overdraw_height = target.height();
       DrawOptions d = detail::object_draw_options(job, i);
-      if (view == View::overdraw) d.depth_test = false;  // every fragment counts, hidden or not
+      if (counts) d.depth_test = false;  // every fragment counts, hidden or not
       if (view == View::wireframe) {  // over the colour pass: the same depths, so less_equal passes
         d.depth_compare = CompareOp::less_equal;
         d.depth_write = false;
@@ -350,7 +352,7 @@ void draw_debug_view(detail::RenderJob& job, View view) {
     }
   }
   // Post-processing: ramps over what the pass wrote.
-  if (view == View::overdraw) {
+  if (counts) {
     std::uint32_t most = 1;
     for (std::uint32_t n : overdraw) most = std::max(most, n);
     for (int y = 0; y < target.height(); ++y)
@@ -372,7 +374,7 @@ void draw_debug_view(detail::RenderJob& job, View view) {
         c = vec4(g, g, g, 1);
       }
   }
-  if (view != View::wireframe && view != View::depth && view != View::overdraw)
+  if (view != View::wireframe && view != View::depth && !counts)
     for (int y = 0; y < target.height(); ++y)
       for (int x = 0; x < target.width(); ++x) target.color(x, y).a = 1;  // the background black, opaque
 }

@@ -13,7 +13,7 @@ struct ViewInfo {
   const char* name;
   const char* description;  // one line, for `glass views`
 };
-constexpr std::array<ViewInfo, 11> kViews{{
+constexpr std::array<ViewInfo, 12> kViews{{
     {View::color, "color", "the scene as lit"},
     {View::depth, "depth", "window depth, near white to far black"},
     {View::normals, "normals", "world-space shading normal, n*0.5 + 0.5"},
@@ -25,6 +25,7 @@ constexpr std::array<ViewInfo, 11> kViews{{
     {View::overdraw, "overdraw", "fragments per pixel before the depth test, a heat ramp"},
     {View::triangle_ids, "triangle_ids", "a colour per triangle"},
     {View::wireframe, "wireframe", "the colour image with the triangle edges drawn over it"},
+    {View::quads, "quads", "2x2-quad lanes shaded per pixel (covered and helpers) before the depth test, a heat ramp"},
 }};
 }  // namespace
 

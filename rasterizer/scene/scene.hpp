@@ -105,6 +105,7 @@ enum class View {
   overdraw,      // fragments per pixel (all generated, before the depth test), a heat ramp
   triangle_ids,  // a colour per triangle (hashed from draw and primitive index)
   wireframe,     // the colour image with triangle edges drawn over it
+  quads,         // 2x2-quad lanes shaded per pixel, covered and helper, before the depth test, a heat ramp
 };
 
 struct RenderSettings {

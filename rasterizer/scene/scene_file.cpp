@@ -653,7 +653,7 @@ class Parser {
                                                             {"handedness", View::handedness},
                                                             {"uvs", View::uvs},
                                                             {"mip_level", View::mip_level},
-                                                            {"overdraw", View::overdraw},
+                                                            {"overdraw", View::overdraw}, {"quads", View::quads},
                                                             {"triangle_ids", View::triangle_ids},
                                                             {"wireframe", View::wireframe}};
 

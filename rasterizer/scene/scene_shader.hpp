@@ -29,6 +29,7 @@
 #include "../shading/normal_map.hpp"
 #include "../shading/reflectance.hpp"
 #include "../shading/reflectance_wide.hpp"
+#include "../texture/sampler_wide.hpp"
 #include "../pipeline/wide_fragment.hpp"
 #include "../texture/sampler.hpp"
 #include "scene.hpp"
@@ -105,23 +106,55 @@ constexpr auto pick() {
   }
 }
 
-// The variants with a wide path (pipeline/wide_fragment.hpp): those without textures (their
-// varyings over 8 lanes below); a textured variant keeps the scalar path.
+// Every variant has a wide path (pipeline/wide_fragment.hpp): its varyings over 8 lanes.
 template <Features F>
-inline constexpr bool wide = !F.textured && F.model != ShadingModel::normal_mapped;
+inline constexpr bool wide = true;
 struct WideNone {};
+struct WideUv {
+  WVec2 uv;
+};
 struct WideColor3 {
   WVec3 color;
+};
+struct WideLight {
+  WVec3 diffuse_light;
+  WVec3 specular_light;
+  WVec2 uv;
+};
+struct WideDiffuseLight {
+  WVec3 diffuse_light;
+  WVec2 uv;
 };
 struct WideSurface {
   WVec3 world_position;
   WVec3 normal;
 };
+struct WideTexturedSurface {
+  WVec3 world_position;
+  WVec3 normal;
+  WVec2 uv;
+};
+struct WideMappedSurface {
+  WVec2 uv;
+  WVec3 world_position;
+  WVec3 normal;
+  WVec4 tangent;
+};
 template <Features F>
 constexpr auto pick_wide() {
-  if constexpr (F.model == ShadingModel::unlit) return WideNone{};
-  else if constexpr (F.model == ShadingModel::gouraud || F.model == ShadingModel::flat) return WideColor3{};
-  else return WideSurface{};
+  if constexpr (F.model == ShadingModel::unlit) {
+    if constexpr (F.textured) return WideUv{};
+    else return WideNone{};
+  } else if constexpr (F.model == ShadingModel::gouraud || F.model == ShadingModel::flat) {
+    if constexpr (!F.textured) return WideColor3{};
+    else if constexpr (F.specular) return WideLight{};
+    else return WideDiffuseLight{};
+  } else if constexpr (F.model == ShadingModel::normal_mapped) {
+    return WideMappedSurface{};
+  } else {
+    if constexpr (F.textured) return WideTexturedSurface{};
+    else return WideSurface{};
+  }
 }
 template <Features F, bool = wide<F>>
 struct WideOf {
@@ -179,31 +212,33 @@ struct SceneShader : scene_varyings::WideOf<F> {
 
   // light() over 8 lanes (reflectance_wide.hpp): the same sum in the same order, a lane skipping
   // a point light at its surface point as the scalar `continue` does.
-  WVec3 light(const Material& m, const WVec3& p, const WVec3& n, const WMask& active) const {
+  // `diffuse` is m.diffuse per lane (a textured material's diffuse × texel).
+  WVec3 light(const Material& m, const WVec3& diffuse, const WVec3& p, const WVec3& n, const WMask& active) const {
     const WVec3 v = safe_normalize(eye - p, n, active);
-    WVec3 c(lights->ambient * m.diffuse);
+    WVec3 c = lights->ambient * diffuse;
     if constexpr (F.point_lights) {
       for (const PointLight& l : lights->points) {
         const WVec3 to_light = l.position - p;
         const WFloat d = length(to_light);
         const WMask lit_lanes = d > 0.0f;
         const WVec3 to = safe_normalize(to_light, active && lit_lanes);
-        c = select(lit_lanes, c + l.color * attenuation(l, d) * term(m, n, to, v, active, active && lit_lanes), c);
+        c = select(lit_lanes, c + l.color * attenuation(l, d) * term(m, diffuse, n, to, v, active, active && lit_lanes),
+                   c);
       }
     }
     if constexpr (F.directional_lights) {
       for (const DirectionalLight& l : lights->directionals)
-        c += l.color * term(m, n, WVec3(safe_normalize(-l.direction)), v, active, active);
+        c += l.color * term(m, diffuse, n, WVec3(safe_normalize(-l.direction)), v, active, active);
     }
     return c;
   }
-  static WVec3 term(const Material& m, const WVec3& n, const WVec3& l, const WVec3& v, const WMask& active,
-                    const WMask& counted) {
+  static WVec3 term(const Material& m, const WVec3& diffuse, const WVec3& n, const WVec3& l, const WVec3& v,
+                    const WMask& active, const WMask& counted) {
     if constexpr (F.specular) {
-      return reflected(m, n, l, v, active, counted);
+      return reflected(m, diffuse, n, l, v, active, counted);
     } else {
       counters().lighting_evaluations += std::uint64_t(active_lanes(counted));
-      return m.diffuse * lambert(n, l);
+      return diffuse * lambert(n, l);
     }
   }
 
@@ -343,19 +378,60 @@ struct SceneShader : scene_varyings::WideOf<F> {
     }
   }
 
-  // The untextured variants' fragment() over 8 lanes, line for line the scalar one above.
+  // fragment() over 8 lanes, line for line the scalar one above. The normal-mapped variant
+  // builds each lane's tangent frame and decoded normal with the scalar functions (per lane)
+  // and lights the lanes together.
   WideColor fragment(const typename scene_varyings::WideOf<F>::Argument& f) const
     requires(scene_varyings::wide<F>)
   {
+    const auto& in = f.varyings;
+    const WMask& active = f.active;
+    (void)in, (void)active;  // (the untextured unlit variant reads neither)
     if constexpr (F.model == ShadingModel::unlit) {
-      return {WVec4(WVec3(material.diffuse), WFloat(1.0f))};
-    } else if constexpr (F.model == ShadingModel::gouraud) {
-      return {WVec4(f.varyings.color, WFloat(1.0f))};
-    } else if constexpr (F.model == ShadingModel::flat) {
-      return {WVec4(WVec3(f.flat().color), WFloat(1.0f))};
+      if constexpr (F.textured) {
+        const WVec4 texel = texture_grad(base_color, in.uv, f.dFdx().uv, f.dFdy().uv, active);
+        return {WVec4(material.diffuse * texel.xyz(), WFloat(1.0f))};
+      } else {
+        return {WVec4(WVec3(material.diffuse), WFloat(1.0f))};
+      }
+    } else if constexpr (F.model == ShadingModel::gouraud || F.model == ShadingModel::flat) {
+      if constexpr (!F.textured) {
+        if constexpr (F.model == ShadingModel::flat) return {WVec4(WVec3(f.flat().color), WFloat(1.0f))};
+        else return {WVec4(in.color, WFloat(1.0f))};
+      } else {
+        const WVec4 texel = texture_grad(base_color, in.uv, f.dFdx().uv, f.dFdy().uv, active);
+        const auto lit = [&] {  // the provoking vertex's light (flat), or the interpolated one
+          if constexpr (F.model == ShadingModel::flat) {
+            const Varyings v = f.flat();
+            if constexpr (F.specular) return scene_varyings::WideLight{WVec3(v.diffuse_light), WVec3(v.specular_light), {}};
+            else return scene_varyings::WideDiffuseLight{WVec3(v.diffuse_light), {}};
+          } else {
+            return in;
+          }
+        }();
+        WVec3 c = material.diffuse * texel.xyz() * lit.diffuse_light;
+        if constexpr (F.specular) c += lit.specular_light;
+        return {WVec4(c, WFloat(1.0f))};
+      }
+    } else if constexpr (F.model == ShadingModel::normal_mapped) {
+      const WVec2 duv_dx = f.dFdx().uv, duv_dy = f.dFdy().uv;
+      const WVec4 map = texture_grad(normal_map, in.uv, duv_dx, duv_dy, active);
+      WVec3 n = in.normal;
+      for (int i = 0; i < kWideLanes; ++i) {
+        if (!active[std::size_t(i)]) continue;
+        const vec4 t = in.tangent.lane(i);
+        const mat3 tbn = tangent_frame(in.normal.lane(i), vec3(t), t.w);
+        n.set_lane(i, tbn * decode_normal(map.lane(i), convention, vec3(0, 0, 1)));
+      }
+      WVec3 diffuse(material.diffuse);
+      if constexpr (F.textured) diffuse = material.diffuse * texture_grad(base_color, in.uv, duv_dx, duv_dy, active).xyz();
+      return {WVec4(light(material, diffuse, in.world_position, n, active), WFloat(1.0f))};
     } else {
-      const WVec3 n = safe_normalize(f.varyings.normal, f.active);
-      return {WVec4(light(material, f.varyings.world_position, n, f.active), WFloat(1.0f))};
+      const WVec3 n = safe_normalize(in.normal, active);
+      WVec3 diffuse(material.diffuse);
+      if constexpr (F.textured)
+        diffuse = material.diffuse * texture_grad(base_color, in.uv, f.dFdx().uv, f.dFdy().uv, active).xyz();
+      return {WVec4(light(material, diffuse, in.world_position, n, active), WFloat(1.0f))};
     }
   }
 };

@@ -52,20 +52,22 @@ inline WFloat attenuation(const PointLight& light, const WFloat& d) {
   return select(k > 0.0f, 1.0f / k, WFloat(1.0f));
 }
 
-// reflected(): one lighting evaluation per lane in `counted`.
-inline WVec3 reflected(const Material& m, const WVec3& n, const WVec3& l, const WVec3& v, const WMask& active,
-                       const WMask& counted) {
+// reflected(): one lighting evaluation per lane in `counted`. `diffuse` is m.diffuse per lane
+// (a textured material's diffuse × texel).
+inline WVec3 reflected(const Material& m, const WVec3& diffuse, const WVec3& n, const WVec3& l, const WVec3& v,
+                       const WMask& active, const WMask& counted) {
   counters().lighting_evaluations += std::uint64_t(active_lanes(counted));
   WFloat spec(0.0f);
   if (m.specular_model == Specular::phong) spec = phong_specular(n, l, v, m.shininess);
   if (m.specular_model == Specular::blinn_phong) spec = blinn_phong_specular(n, l, v, m.shininess, active);
-  return m.diffuse * lambert(n, l) + m.specular * spec;
+  return diffuse * lambert(n, l) + m.specular * spec;
 }
 
 // shade(): the same sum in the same order; a lane whose point light sits at its surface
 // point (d = 0) skips that light, as the scalar `continue` does.
 inline WVec3 shade(const Lights& lights, const Material& m, const WVec3& p, const WVec3& n, const vec3& eye,
                    const WMask& active) {
+  const WVec3 diffuse(m.diffuse);
   const WVec3 v = safe_normalize(eye - p, n, active);
   WVec3 c(lights.ambient * m.diffuse);
   for (const PointLight& light : lights.points) {
@@ -74,11 +76,11 @@ inline WVec3 shade(const Lights& lights, const Material& m, const WVec3& p, cons
     const WMask lit = d > 0.0f;
     const WVec3 l = safe_normalize(to_light, active && lit);
     const WVec3 radiance = light.color * attenuation(light, d);
-    c = select(lit, c + radiance * reflected(m, n, l, v, active, active && lit), c);
+    c = select(lit, c + radiance * reflected(m, diffuse, n, l, v, active, active && lit), c);
   }
   for (const DirectionalLight& light : lights.directionals) {
     const WVec3 l(safe_normalize(-light.direction));
-    c += WVec3(light.color) * reflected(m, n, l, v, active, active);
+    c += WVec3(light.color) * reflected(m, diffuse, n, l, v, active, active);
   }
   return c;
 }

@@ -19,6 +19,8 @@
 #include "../../pipeline/counters.hpp"
 #include "../../pipeline/shader.hpp"
 #include "../../texture/sampler.hpp"
+#include "../../pipeline/wide_fragment.hpp"
+#include "../../texture/sampler_wide.hpp"
 
 namespace glass {
 
@@ -57,6 +59,29 @@ struct LitTextureShader {
     }
     const vec4 fragment_color = use_textures ? texture2D(sampler, f.varyings.texture_coord) : vec4(1.0f);
     return vec4(vec3(fragment_color) * light_weighting, fragment_color.a);
+  }
+
+  // The same, 8 pixels at a time (pipeline/wide_fragment.hpp): bit for bit the scalar colour.
+  struct WideVaryings {
+    WVec2 texture_coord;
+    WVec3 transformed_normal;
+    WVec3 position;
+  };
+  WideColor fragment(const WideFragment<Varyings, WideVaryings>& f) const {
+    WVec3 light_weighting(vec3(1.0f));
+    if (use_lighting) {
+      counters().lighting_evaluations += std::uint64_t(stdx::popcount(f.active));
+      const WVec3 normal = f.varyings.transformed_normal, to_light = point_lighting_location - f.varyings.position;
+      const WMask lit = dot(normal, normal) > 0.0f && dot(to_light, to_light) > 0.0f;
+      // glm::normalize(v) is v * inversesqrt(dot(v, v)), and inversesqrt(x) is 1 / sqrt(x).
+      const WVec3 n = normal * (1.0f / stdx::sqrt(dot(normal, normal)));
+      const WVec3 l = to_light * (1.0f / stdx::sqrt(dot(to_light, to_light)));
+      const WFloat diffuse = select(lit, max(dot(n, l), WFloat(0.0f)), WFloat(0.0f));
+      light_weighting = ambient_color + point_lighting_color * diffuse;
+    }
+    const WVec4 fragment_color =
+        use_textures ? texture2D(sampler, f.varyings.texture_coord, f.active) : WVec4(vec4(1.0f));
+    return {WVec4(fragment_color.xyz() * light_weighting, fragment_color.w)};
   }
 };
 
