@@ -10,6 +10,10 @@
 //               must not be NaN but may be ±∞ where the true derivative overflows float),
 //               bit 5 viewport, bit 6 scissor,
 //               bit 7 depth cleared to 0.5 instead of 1
+// The draw is the single-threaded scalar path (the specification); the same input is then
+// drawn by the wide path at one thread and at two (4x2 blocks in SIMD lanes, tiles of
+// 4 + (byte 0 % 13) pixels), and each must give the same colour and depth bits, statistics
+// and counters.
 //   viewport    (bit 5) int16 x0, y0, width, height: anything, out-of-range ones included
 //               (draw refuses those with glass::Error)
 //   scissor     (bit 6) int8 x0, y0, x1, y1
@@ -29,6 +33,7 @@
 #include <vector>
 
 #include <error.hpp>
+#include <pipeline/counters.hpp>
 #include <pipeline/draw.hpp>
 
 #include "fuzz_util.hpp"
@@ -81,6 +86,28 @@ struct FuzzShader {
         return vec4(f.dFdx_quad().uv, f.dFdy_quad().uv);
     }
     return std::nullopt;
+  }
+  // The same over 8 lanes (pipeline/wide_fragment.hpp); derivatives only of the lanes kept.
+  struct WideVaryings {
+    WVec4 color;
+    WVec2 uv;
+  };
+  WideColor fragment(const WideFragment<Varyings, WideVaryings>& f) const {
+    switch (mode) {
+      case Mode::color:
+        return {f.varyings.color};
+      case Mode::discard:
+        return {f.varyings.color, f.varyings.uv.x < 0.0f};
+      case Mode::derivatives: {
+        const WVec2 dx = f.dFdx().uv, dy = f.dFdy().uv;
+        return {WVec4(dx.x, dx.y, dy.x, dy.y)};
+      }
+      case Mode::quad_derivatives: {
+        const WVec2 dx = f.dFdx_quad().uv, dy = f.dFdy_quad().uv;
+        return {WVec4(dx.x, dx.y, dy.x, dy.y)};
+      }
+    }
+    return {};
   }
 };
 
@@ -150,10 +177,36 @@ int fuzz_rasterizer(const std::uint8_t* data, std::size_t size) {
   const vec4 clear_color(0.25f, 0.5f, 0.75f, 1.0f);
   target.clear(clear_color, clear_depth);
   DrawStats s;
+  options.threads = 1;
+  const SimulationCounters before = counters();
   try {
     s = draw(target, vertices, indices, shader, options);
   } catch (const Error&) {
     return 0;  // a viewport out of range: refused before anything is drawn
+  }
+  const SimulationCounters counted = counters() - before;
+
+  // The wide path, at one thread and at two, against the scalar path's bits.
+  for (const int threads : {1, 2}) {
+    RenderTarget wide(width, height, TargetOptions{.depth = bool(flags & 1)});
+    wide.clear(clear_color, clear_depth);
+    DrawOptions o = options;
+    o.threads = threads, o.shading = ShadingPath::wide, o.tile_size = 4 + int((size ? data[0] : 0) % 13);
+    const SimulationCounters start = counters();
+    const DrawStats ws = draw(wide, vertices, indices, shader, o);
+    const SimulationCounters wide_counted = counters() - start;
+    const std::string where = cat("the wide path at ", std::to_string(threads), " thread(s), tile ",
+                                  std::to_string(o.tile_size), " differs from the scalar path");
+    fail_if_not(ws == s, cat(where, " in its statistics"));
+    fail_if_not(wide_counted == counted, cat(where, " in its counters"));
+    for (int y = 0; y < height; ++y)
+      for (int x = 0; x < width; ++x) {
+        const bool same_color = std::memcmp(&wide.color(x, y), &target.color(x, y), sizeof(vec4)) == 0;
+        const bool same_depth =
+            !target.has_depth() || std::memcmp(&wide.depth(x, y), &target.depth(x, y), sizeof(float)) == 0;
+        if (!same_color || !same_depth)
+          fail_if_not(false, cat(where, " at pixel (", std::to_string(x), ", ", std::to_string(y), ")"));
+      }
   }
 
   // The pixels the draw may write: viewport ∩ scissor ∩ target (options.hpp), worked out

@@ -205,6 +205,17 @@ struct TexturedShader {
     const vec2 dy = quad_derivatives ? f.dFdy_quad().uv : f.dFdy().uv;
     return glass::texture_grad(sampler, f.varyings.uv, dx, dy);
   }
+  // The same over 8 lanes (the wide path, which the renders below take at every thread count):
+  // there the quad differences are differences between lanes, no interpolation at all, as on
+  // a GPU, while the exact derivatives are computed per lane.
+  struct WideVaryings {
+    glass::WVec2 uv;
+  };
+  glass::WideColor fragment(const glass::WideFragment<Varyings, WideVaryings>& f) const {
+    const glass::WVec2 dx = quad_derivatives ? f.dFdx_quad().uv : f.dFdx().uv;
+    const glass::WVec2 dy = quad_derivatives ? f.dFdy_quad().uv : f.dFdy().uv;
+    return {glass::texture_grad(sampler, f.varyings.uv, dx, dy, f.active)};
+  }
 };
 
 // One colour, no varyings: coverage and depth alone.
@@ -233,7 +244,8 @@ inline Image render_ground(const glass::Texture& checker, const glass::SamplerSt
   RenderTarget& target = scratch_target(width * factor, height * factor);
   target.clear(texture_filtering::kSky, 1.0f, threads);  // the clear on the draw's threads too
   const TexturedShader shader{ground_view_projection(width, height), {&checker, state}, quad};
-  glass::draw(target, texture_filtering::make_ground(), shader, {.cull = glass::Cull::back, .threads = threads});
+  glass::draw(target, texture_filtering::make_ground(), shader,
+              {.cull = glass::Cull::back, .threads = threads, .shading = glass::ShadingPath::wide});
   return factor == 1 ? target.image() : box_resolve(target.image(), factor);
 }
 
