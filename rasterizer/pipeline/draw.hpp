@@ -167,10 +167,12 @@ void rasterize_and_shade(RenderTarget& target, const Shader& shader, const SetUp
   });
 }
 
-// A block with at most this many covered pixels goes through the scalar path pixel by pixel:
+// A block with fewer covered pixels than this goes through the scalar path pixel by pixel:
 // eight lanes cost about three scalar fragments (QuadPhong: 2.9x faster wide at 8 of 8), so a
-// tiny triangle's block of one to three pixels is cheaper one pixel at a time. The same bits
-// either way; only the time differs (benchmarks: Sphere400kPhong, triangles of ~5 pixels).
+// small triangle's block of one to three pixels is cheaper one pixel at a time. The same bits
+// either way; only the time differs. Measured at 1 thread, thresholds 1, 2, 3, 4, 6 and 9 (9:
+// every block scalar), ms: Sphere400kPhong 110, 104, 107, 101, 104, 108; SpherePhongTrilinear
+// 108, 99, 99, 98, 105, 135; SphereGouraudTexture 82, 74, 76, 75, 82, 99.
 inline constexpr int kWideMinCovered = 4;
 
 // The same, in 4x2 blocks through the wide path (wide_fragment.hpp): the same pixels, values and counts.

@@ -65,11 +65,17 @@ inline WVec3 reflected(const Material& m, const WVec3& diffuse, const WVec3& n, 
 
 // shade(): the same sum in the same order; a lane whose point light sits at its surface
 // point (d = 0) skips that light, as the scalar `continue` does.
+inline WVec3 shade(const Lights& lights, const Material& m, const WVec3& diffuse, const WVec3& p, const WVec3& n,
+                   const vec3& eye, const WMask& active);
 inline WVec3 shade(const Lights& lights, const Material& m, const WVec3& p, const WVec3& n, const vec3& eye,
                    const WMask& active) {
-  const WVec3 diffuse(m.diffuse);
+  return shade(lights, m, WVec3(m.diffuse), p, n, eye, active);
+}
+// The same with m.diffuse per lane (a textured material's diffuse × texel).
+inline WVec3 shade(const Lights& lights, const Material& m, const WVec3& diffuse, const WVec3& p, const WVec3& n,
+                   const vec3& eye, const WMask& active) {
   const WVec3 v = safe_normalize(eye - p, n, active);
-  WVec3 c(lights.ambient * m.diffuse);
+  WVec3 c = lights.ambient * diffuse;
   for (const PointLight& light : lights.points) {
     const WVec3 to_light = light.position - p;
     const WFloat d = length(to_light);

@@ -42,6 +42,9 @@
 #include "../../geometry/tangents.hpp"
 #include "../../pipeline/shader.hpp"
 #include "../../texture/sampler.hpp"
+#include "../../texture/sampler_wide.hpp"
+#include "../../pipeline/wide_fragment.hpp"
+#include "../reflectance_wide.hpp"
 #include "../camera.hpp"
 #include "../normal_map.hpp"
 #include "../reflectance.hpp"
@@ -167,6 +170,30 @@ struct WorldSpaceNormalMapShader {
     const vec3 n = tbn * detail::map_normal(normal_map, convention, in.uv, duv_dx, duv_dy);
     const Material m = detail::textured(material, base_color, in.uv, duv_dx, duv_dy);
     return vec4(shade(*lights, m, in.world_position, n, eye), 1.0f);
+  }
+
+  // The same, 8 pixels at a time (pipeline/wide_fragment.hpp): each lane's frame and decoded
+  // normal by the scalar functions, the texture reads' level of detail and the lighting in lanes.
+  struct WideVaryings {
+    WVec2 uv;
+    WVec3 world_position;
+    WVec3 normal;
+    WVec4 tangent;
+  };
+  WideColor fragment(const WideFragment<Varyings, WideVaryings>& f) const {
+    const WideVaryings& in = f.varyings;
+    const WVec2 duv_dx = f.dFdx().uv, duv_dy = f.dFdy().uv;
+    const WVec4 map = normal_map.texture ? texture_grad(normal_map, in.uv, duv_dx, duv_dy, f.active) : WVec4(vec4(0));
+    WVec3 n = in.normal;
+    for (int i = 0; i < kWideLanes; ++i) {
+      if (!f.active[std::size_t(i)]) continue;
+      const vec4 t = in.tangent.lane(i);
+      const mat3 tbn = tangent_frame(in.normal.lane(i), vec3(t), t.w);
+      n.set_lane(i, tbn * (normal_map.texture ? decode_normal(map.lane(i), convention, vec3(0, 0, 1)) : vec3(0, 0, 1)));
+    }
+    WVec3 diffuse(material.diffuse);
+    if (base_color.texture) diffuse = material.diffuse * texture_grad(base_color, in.uv, duv_dx, duv_dy, f.active).xyz();
+    return {WVec4(shade(*lights, material, diffuse, in.world_position, n, eye, f.active), WFloat(1.0f))};
   }
 };
 
