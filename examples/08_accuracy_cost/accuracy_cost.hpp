@@ -479,8 +479,9 @@ inline std::vector<Knob> knobs(const Assets& a, const Options& o) {
                "The same ground: the LOD comes from the screen-space derivatives of uv, either a GPU's differences "
                "across each 2x2 quad (one value for 4 pixels, a one-sided difference) or Glass's exact analytic ones.",
                ground_reference, "Exact derivatives give each pixel the level of its own footprint instead of a "
-               "difference across its quad (Glass interpolates the varyings at the quad's other pixels for those, so "
-               "here they cost more, not less); on this plane the two errors are within a few percent of each other.",
+               "difference across its quad; the quad differences are the cheaper (on Glass's wide path, as on a GPU, "
+               "they are differences between the lanes of a quad, with no interpolation, while the exact ones are "
+               "computed per pixel); on this plane the two errors are within a few percent of each other.",
                {{"trilinear, 2x2 quad differences", ground(trilinear, true)},
                 {"trilinear, analytic", ground(trilinear, false)},
                 {"anisotropic 16x, 2x2 quad differences", ground(aniso(16), true)},
