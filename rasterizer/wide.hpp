@@ -1,5 +1,21 @@
 // The wide path's one door to SIMD: GCC 12's std::experimental::simd (the Parallelism TS v2,
-// in libstdc++ and usable from clang 14; no new dependency). DESIGN.md says why this layer.
+// in libstdc++ and usable from clang 14; no new dependency).
+//
+// Why this layer (the choice DESIGN.md asks to be argued; DESIGN.md lives outside the
+// repository, so the argument is kept here). The three candidates Debian 12 has:
+//   - std::experimental::simd: in the compilers' standard library already (no package, nothing
+//     for a course's machine to install); value semantics and operators, so wide code reads
+//     like the scalar GLM code it mirrors; the operations are the compiler's vector
+//     extensions, which honour -ffp-contract=off (no FMA) and never approximate a division or
+//     a square root. Weak points, both met here: fixed_size ABIs whose operators GCC 12 can
+//     leave out of line in a large function (process_block is flattened, inline.hpp), and no
+//     gather (texels are read lane by lane).
+//   - Google Highway (libhwy-dev 1.0.3): run-time dispatch and gathers, but a new build
+//     dependency, a functional style (Mul(d, a, b)) far from the scalar code a student reads, and
+//     MulAdd/ApproximateReciprocal in its vocabulary that must never be used here.
+//   - xsimd (libxsimd-dev 8.1): operators too, but also a new dependency, and its batch
+//     functions (pow, log, fma) are its own approximations, which would bypass glass_math.hpp.
+// The width is fixed at 8 lanes (two quads); the instruction set is a build option.
 //
 // A WFloat is 8 float lanes. Every operation below is the IEEE operation per lane that the
 // scalar code performs (add, subtract, multiply, divide, square root, compare, select), so

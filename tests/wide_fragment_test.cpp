@@ -210,38 +210,81 @@ TEST(WideFragment, LitTextureShaderGivesTheScalarBits) {
     }
 }
 
-// The world-space normal-mapping shader: a bumpy height map's normals, mip-mapped and
-// anisotropic sampling, with and without a base-colour texture, two lights.
-TEST(WideFragment, WorldSpaceNormalMapShaderGivesTheScalarBits) {
-  glass::Image heights(64, 64), colours(32, 32);
+// The normal-mapping shaders (world and tangent space) and the tangent-frame debug shader: a
+// bumpy height map's normals, mip-mapped and anisotropic sampling, with and without a
+// base-colour texture, point and directional lights.
+glass::Image bumpy_normal_map() {
+  glass::Image heights(64, 64);
   for (int y = 0; y < 64; ++y)
     for (int x = 0; x < 64; ++x) heights.at(x, y) = vec4(std::sin(float(x) * 0.7f) * std::cos(float(y) * 0.4f) * 2.0f);
+  return glass::height_to_normal_map(heights, 3.0f);
+}
+glass::Image colour_ramp() {
+  glass::Image colours(32, 32);
   for (int y = 0; y < 32; ++y)
     for (int x = 0; x < 32; ++x) colours.at(x, y) = vec4(float(x) / 31.0f, float(y) / 31.0f, 0.5f, 1.0f);
-  const glass::Texture map(glass::height_to_normal_map(heights, 3.0f)), base(colours);
+  return colours;
+}
+
+struct NormalMappedScene {
+  glass::Texture map{bumpy_normal_map()}, base{colour_ramp()};
   glass::Lights lights;
-  lights.ambient = vec3(0.05f);
-  lights.points.push_back({vec3(1.5f, 1.0f, 2.0f), vec3(1.0f, 0.9f, 0.8f)});
-  lights.directionals.push_back({vec3(0, -1, -0.5f), vec3(0.3f)});
   glass::Mesh sphere = glass::make_uv_sphere(48, 24);
-  glass::generate_tangents(sphere);
-  glass::WorldSpaceNormalMapShader shader;
-  shader.view_projection = glm::perspective(1.0f, float(kWidth) / kHeight, 0.1f, 10.0f) *
-                           glm::lookAt(vec3(0.4f, 0.3f, 2.4f), vec3(0), vec3(0, 1, 0));
-  shader.eye = vec3(0.4f, 0.3f, 2.4f);
-  shader.lights = &lights;
-  shader.material.specular = vec3(0.4f);
+  glm::mat4 view_projection = glm::perspective(1.0f, float(kWidth) / kHeight, 0.1f, 10.0f) *
+                              glm::lookAt(vec3(0.4f, 0.3f, 2.4f), vec3(0), vec3(0, 1, 0));
+  NormalMappedScene() {
+    lights.ambient = vec3(0.05f);
+    lights.points.push_back({vec3(1.5f, 1.0f, 2.0f), vec3(1.0f, 0.9f, 0.8f), 1.0f, 0.05f, 0.01f});
+    lights.points.push_back({vec3(-2.0f, 0.5f, 1.0f), vec3(0.3f, 0.3f, 0.6f)});
+    lights.directionals.push_back({vec3(0, -1, -0.5f), vec3(0.3f)});
+    glass::generate_tangents(sphere);
+  }
+};
+
+template <class Shader, class Configure>
+void expect_normal_mapped_identical(Configure&& configure) {
+  const NormalMappedScene scene;
   for (const int aniso : {1, 16})
     for (const bool textured : {false, true}) {
       SCOPED_TRACE("anisotropy " + std::to_string(aniso) + (textured ? ", base colour" : ", no base colour"));
       const glass::SamplerState state{.mip_filter = glass::MipFilter::linear, .max_anisotropy = aniso};
-      shader.normal_map = glass::Sampler2D{&map, state};
-      shader.base_color = textured ? glass::Sampler2D{&base, state} : glass::Sampler2D{};
-      draw(sphere.vertices, sphere.indices, shader, {.threads = 1}, ShadingPath::scalar);  // builds the mip chains once
-      const Buffers scalar = draw(sphere.vertices, sphere.indices, shader, {.threads = 1}, ShadingPath::scalar);
+      Shader shader;
+      shader.view_projection = scene.view_projection;
+      shader.normal_map = glass::Sampler2D{&scene.map, state};
+      configure(shader, scene, textured ? glass::Sampler2D{&scene.base, state} : glass::Sampler2D{});
+      const auto& v = scene.sphere.vertices;
+      const auto& i = scene.sphere.indices;
+      draw(v, i, shader, {.threads = 1}, ShadingPath::scalar);  // builds the mip chains once
+      const Buffers scalar = draw(v, i, shader, {.threads = 1}, ShadingPath::scalar);
       EXPECT_GT(scalar.stats.fragments_shaded, 5000u);
-      expect_identical(scalar, draw(sphere.vertices, sphere.indices, shader, {.threads = 2}, ShadingPath::wide));
+      expect_identical(scalar, draw(v, i, shader, {.threads = 2}, ShadingPath::wide));
     }
+}
+
+template <class Shader>
+void light_it(Shader& shader, const NormalMappedScene& scene, const glass::Sampler2D& base) {
+  shader.eye = vec3(0.4f, 0.3f, 2.4f);
+  shader.lights = &scene.lights;
+  shader.material.specular = vec3(0.4f);
+  shader.base_color = base;
+}
+
+TEST(WideFragment, WorldSpaceNormalMapShaderGivesTheScalarBits) {
+  expect_normal_mapped_identical<glass::WorldSpaceNormalMapShader>(light_it<glass::WorldSpaceNormalMapShader>);
+}
+
+TEST(WideFragment, TangentSpaceNormalMapShaderGivesTheScalarBits) {
+  expect_normal_mapped_identical<glass::TangentSpaceNormalMapShader>(light_it<glass::TangentSpaceNormalMapShader>);
+}
+
+TEST(WideFragment, TangentFrameDebugShaderGivesTheScalarBitsInEveryView) {
+  for (const glass::TangentFrameView view : {glass::TangentFrameView::tangent, glass::TangentFrameView::bitangent,
+                                             glass::TangentFrameView::normal, glass::TangentFrameView::handedness,
+                                             glass::TangentFrameView::mapped_normal}) {
+    SCOPED_TRACE("view " + std::to_string(int(view)));
+    expect_normal_mapped_identical<glass::TangentFrameDebugShader>(
+        [view](glass::TangentFrameDebugShader& s, const NormalMappedScene&, const glass::Sampler2D&) { s.view = view; });
+  }
 }
 
 // Every scene file in examples/scenes through render(), both ways: the scene layer's

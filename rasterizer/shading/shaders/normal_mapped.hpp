@@ -137,6 +137,48 @@ struct TangentSpaceNormalMapShader {
       c += lights->directionals[i].color * reflected(m, n, safe_normalize(in.*kSunSlots[i], n), v);
     return vec4(c, 1.0f);
   }
+
+  // The same, 8 pixels at a time (pipeline/wide_fragment.hpp): each lane's decoded normal by the
+  // scalar decode_normal, the texture reads' level of detail and the lighting in lanes.
+  struct WideVaryings {
+    WVec2 uv;
+    WVec3 world_position;
+    WVec3 to_eye;
+    WVec3 to_point0, to_point1, to_point2, to_point3;
+    WVec3 to_sun0, to_sun1, to_sun2, to_sun3;
+  };
+  static constexpr WVec3 WideVaryings::*kWidePointSlots[kMaxPoints] = {
+      &WideVaryings::to_point0, &WideVaryings::to_point1, &WideVaryings::to_point2, &WideVaryings::to_point3};
+  static constexpr WVec3 WideVaryings::*kWideSunSlots[kMaxDirectionals] = {
+      &WideVaryings::to_sun0, &WideVaryings::to_sun1, &WideVaryings::to_sun2, &WideVaryings::to_sun3};
+
+  WideColor fragment(const WideFragment<Varyings, WideVaryings>& f) const {
+    const WideVaryings& in = f.varyings;
+    const WMask& active = f.active;
+    const WVec2 duv_dx = f.dFdx().uv, duv_dy = f.dFdy().uv;
+    WVec3 n(vec3(0, 0, 1));
+    if (normal_map.texture) {
+      const WVec4 map = texture_grad(normal_map, in.uv, duv_dx, duv_dy, active);
+      for (int i = 0; i < kWideLanes; ++i)
+        if (active[std::size_t(i)]) n.set_lane(i, decode_normal(map.lane(i), convention, vec3(0, 0, 1)));
+    }
+    WVec3 diffuse(material.diffuse);
+    if (base_color.texture) diffuse = material.diffuse * texture_grad(base_color, in.uv, duv_dx, duv_dy, active).xyz();
+    const WVec3 v = safe_normalize(in.to_eye, n, active);
+    WVec3 c = lights->ambient * diffuse;
+    for (std::size_t i = 0; i < lights->points.size(); ++i) {
+      const PointLight& light = lights->points[i];
+      const WFloat d = length(light.position - in.world_position);
+      const WMask lit = d > 0.0f;  // the scalar `continue` for a light at the surface point
+      const WVec3 l = safe_normalize(in.*kWidePointSlots[i], n, active && lit);
+      c = select(lit, c + light.color * attenuation(light, d) * reflected(material, diffuse, n, l, v, active, active && lit),
+                 c);
+    }
+    for (std::size_t i = 0; i < lights->directionals.size(); ++i)
+      c += lights->directionals[i].color *
+           reflected(material, diffuse, n, safe_normalize(in.*kWideSunSlots[i], n, active), v, active, active);
+    return {WVec4(c, WFloat(1.0f))};
+  }
 };
 
 // The alternative: the frame interpolated, the map normal taken to world space per fragment,

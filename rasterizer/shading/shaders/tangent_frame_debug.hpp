@@ -88,6 +88,41 @@ struct TangentFrameDebugShader {
     }
     return std::nullopt;
   }
+
+  // The same for 8 pixels (pipeline/wide_fragment.hpp): the map's level of detail in lanes, then
+  // each lane's frame and colour by the scalar formulas above (a debug view: its work is the
+  // frame, which tangents.cpp builds one at a time).
+  struct WideVaryings {
+    WVec2 uv;
+    WVec3 normal;
+    WVec4 tangent;
+  };
+  WideColor fragment(const WideFragment<Varyings, WideVaryings>& f) const {
+    const WideVaryings& in = f.varyings;
+    WVec4 map(vec4(0));
+    if (view == TangentFrameView::mapped_normal && normal_map.texture)
+      map = texture_grad(normal_map, in.uv, f.dFdx().uv, f.dFdy().uv, f.active);
+    WVec4 out(vec4(0));
+    for (int i = 0; i < kWideLanes; ++i) {
+      if (!f.active[std::size_t(i)]) continue;
+      const vec4 t = in.tangent.lane(i);
+      const mat3 tbn = tangent_frame(in.normal.lane(i), vec3(t), t.w);
+      vec4 c(0);
+      switch (view) {
+        case TangentFrameView::tangent: c = encode_debug_direction(tbn[0]); break;
+        case TangentFrameView::bitangent: c = encode_debug_direction(tbn[1]); break;
+        case TangentFrameView::normal: c = encode_debug_direction(tbn[2]); break;
+        case TangentFrameView::handedness: c = t.w < 0 ? mirrored : right_handed; break;
+        case TangentFrameView::mapped_normal: {
+          const vec3 n = normal_map.texture ? decode_normal(map.lane(i), convention, vec3(0, 0, 1)) : vec3(0, 0, 1);
+          c = encode_debug_direction(glm::normalize(tbn * n));
+          break;
+        }
+      }
+      out.set_lane(i, c);
+    }
+    return {out};
+  }
 };
 
 }  // namespace glass
