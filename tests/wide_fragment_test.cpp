@@ -314,7 +314,7 @@ TEST(WideFragment, EverySceneFileRendersTheSameBothWays) {
   EXPECT_GE(scenes, 5);
 }
 
-// The contract's own example (wide_fragment.hpp's header), and a user shader with only a
+// The contract's own example (shader.hpp's header), and a user shader with only a
 // scalar fragment(): the first takes the wide path when asked, the second never does.
 std::atomic<int> wide_calls{0};
 struct NormalColour {
@@ -388,8 +388,12 @@ TEST(WideFragment, TheSingleThreadedModeAndTracesKeepTheScalarPath) {
   glass::draw(target, sphere, shader, {.threads = 2, .rasterizer = glass::Rasterizer::scanline});
   EXPECT_EQ(wide_calls, 0);
   target.clear(vec4(0, 0, 0, 1), 1.0f);  // (the draws above left the sphere's depth: nothing would pass)
-  glass::draw(target, sphere, shader, {.threads = 2});  // automatic with threads: wide
+  glass::draw(target, sphere, shader, {.threads = 2});  // automatic with threads: wide, in an optimised build
+#if defined(__OPTIMIZE__)
   EXPECT_GT(wide_calls, 0);
+#else
+  EXPECT_EQ(wide_calls, 0);  // a Debug build keeps the scalar path unless asked (draw.hpp)
+#endif
 }
 
 }  // namespace

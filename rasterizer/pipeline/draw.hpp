@@ -201,7 +201,15 @@ bool takes_wide_path(const DrawOptions& options, int threads) {
   } else {
     if (options.trace || options.rasterizer != Rasterizer::halfspace || detail::break_at.x >= 0) return false;
     if (options.shading == ShadingPath::scalar) return false;
-    return options.shading == ShadingPath::wide || threads != 1;
+    // automatic: not in the single-threaded mode, and not in an unoptimised (Debug) build, the
+    // build to step through, where std::experimental::simd's layers of inline functions stay
+    // calls and the wide path is the slower one (a Phong sphere at -O0: 1227 ms wide, 550 scalar).
+#if defined(__OPTIMIZE__)
+    constexpr bool optimised = true;
+#else
+    constexpr bool optimised = false;
+#endif
+    return options.shading == ShadingPath::wide || (threads != 1 && optimised);
   }
 }
 

@@ -35,6 +35,7 @@ enum class Rasterizer {
 // path is the one to step through, the wide one shades 4x2 blocks of pixels in 8 SIMD lanes.
 enum class ShadingPath {
   automatic,  // wide for a shader that has a wide fragment(), except in the single-threaded mode
+              // and in unoptimised (Debug) builds
   scalar,     // always one fragment at a time (process_fragment, draw.hpp)
   wide,       // wide for a shader that has one, at any thread count
 };

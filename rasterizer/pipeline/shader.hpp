@@ -12,6 +12,29 @@
 // different vertices and fragment() on different pixels: both are const, and whatever a
 // shader writes outside itself must be per vertex or per pixel (or atomic). A pixel's
 // fragments always run one after the other, in submission order, on one thread.
+//
+// A wide fragment(), optional (pipeline/wide_fragment.hpp runs it: 8 pixels of one triangle,
+// a 4x2 block of two 2x2 quads, in SIMD lanes). A shader that wants the wide path declares, next to its scalar Varyings and
+// fragment(), the same varyings over 8 lanes and a second fragment() overload:
+//
+//   struct MyShader {
+//     struct Varyings { glm::vec3 normal; };
+//     struct WideVaryings { glass::WVec3 normal; };   // the same members, in the same order:
+//                                                      // float -> WFloat, vecN -> WVecN
+//     std::optional<glm::vec4> fragment(const glass::Fragment<Varyings>& f) const {
+//       return glm::vec4(glm::normalize(f.varyings.normal) * 0.5f + 0.5f, 1.0f);
+//     }
+//     glass::WideColor fragment(const glass::WideFragment<Varyings, WideVaryings>& f) const {
+//       // glm::normalize(v) is v * (1 / sqrt(dot(v, v))): the same operations, in lanes
+//       const glass::WVec3& v = f.varyings.normal;
+//       const glass::WVec3 n = v * (1.0f / glass::stdx::sqrt(glass::dot(v, v)));
+//       return {glass::WVec4(n * glass::WFloat(0.5f) + glass::WVec3(glm::vec3(0.5f)), 1.0f)};
+//     }                                                // (tests/wide_fragment_test.cpp: NormalColour)
+//     ...vertex() as usual
+//   };
+//
+// The wide fragment() must give every active lane the scalar fragment()'s bits: the rules are
+// in wide_fragment.hpp, and glass::wide_scalar_difference (wide_check.hpp) checks a shader.
 #pragma once
 
 #include <algorithm>

@@ -2,22 +2,7 @@
 // and shaded in 8 SIMD lanes at once, with exactly the bits of the scalar path
 // (process_fragment in draw.hpp), which stays the specification.
 //
-// The contract. A shader that wants a wide path declares, next to its scalar Varyings and
-// fragment(), the same varyings over 8 lanes and a second fragment() overload:
-//
-//   struct MyShader {
-//     struct Varyings { glm::vec3 normal; };
-//     struct WideVaryings { glass::WVec3 normal; };   // the same members, in the same order:
-//                                                      // float -> WFloat, vecN -> WVecN
-//     std::optional<glm::vec4> fragment(const glass::Fragment<Varyings>& f) const {
-//       return glm::vec4(glm::normalize(f.varyings.normal) * 0.5f + 0.5f, 1.0f);
-//     }
-//     glass::WideColor fragment(const glass::WideFragment<Varyings, WideVaryings>& f) const {
-//       const glass::WVec3 n = f.varyings.normal / glass::length(f.varyings.normal);
-//       return {glass::WVec4(n * glass::WFloat(0.5f) + glass::WVec3(glm::vec3(0.5f)), 1.0f)};
-//     }
-//     ...vertex() as usual
-//   };
+// The contract, with a complete small example, is in shader.hpp ("A wide fragment()").
 //
 // The wide fragment() must compute, in every lane f.active holds, what the scalar one
 // computes for that pixel: the same operations in the same order (wide.hpp's vocabulary
