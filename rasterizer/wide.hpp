@@ -40,7 +40,6 @@ inline constexpr int kWideLanes = 8;  // two 2x2 quads side by side: a 4x2 block
 using WFloat = stdx::fixed_size_simd<float, kWideLanes>;
 using WDouble = stdx::fixed_size_simd<double, kWideLanes>;
 using WInt = stdx::fixed_size_simd<std::int32_t, kWideLanes>;
-using WInt64 = stdx::fixed_size_simd<std::int64_t, kWideLanes>;
 using WMask = WFloat::mask_type;  // one bool per lane; fixed_size masks convert between element types
 
 // The lane-generic vocabulary: one spelling for a scalar (one lane) and for 8 lanes.
@@ -63,13 +62,6 @@ using stdx::all_of;
 using stdx::any_of;
 using stdx::none_of;
 
-// The bits of a float as an integer, and back (std::bit_cast per lane).
-inline std::int32_t bits_of(float x) { return std::bit_cast<std::int32_t>(x); }
-inline WInt bits_of(const WFloat& x) { return stdx::__proposed::simd_bit_cast<WInt>(x); }
-inline float float_from_bits(std::int32_t i) { return std::bit_cast<float>(i); }
-inline WFloat float_from_bits(const WInt& i) { return stdx::__proposed::simd_bit_cast<WFloat>(i); }
-inline std::int64_t bits_of(double x) { return std::bit_cast<std::int64_t>(x); }
-inline double double_from_bits(std::int64_t i) { return std::bit_cast<double>(i); }
 
 // Conversions, each the C++ conversion per lane (float(d) rounds to nearest, int(f) truncates).
 template <class To, class From>
@@ -82,8 +74,6 @@ inline To lane_cast(const From& x) {
 // lane_of<double, WFloat> = WDouble.
 template <class T, class F>
 using lane_of = std::conditional_t<std::is_arithmetic_v<F>, T, stdx::fixed_size_simd<T, kWideLanes>>;
-template <class F>
-using mask_of = decltype(std::declval<F>() < std::declval<F>());
 
 // One lane of a wide value, and the lanes from an array.
 inline float lane(const WFloat& w, int i) { return w[std::size_t(i)]; }
