@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <random>
 #include <sstream>
 #include <string>
@@ -269,6 +270,37 @@ TEST(Clip, SharedEdgeIsCutIdenticallyInBothTriangles) {
     if (testing::Test::HasFailure()) return;
   }
   EXPECT_GT(naive_differs, 100) << "the test would not catch a clipper that cut edges from either end";
+}
+
+// The exact cut (clip.hpp, "Exact cuts"): an edge from x = s to x = −s at w = 1, cut at the
+// guard band x >= −g·w, lands on x = −g exactly and keeps y, z and w, for every s up to float's
+// largest; the float cut computed x + g·w as x beyond about 5e10 and cut at x = 0. The varying
+// runs 0 → 1 along the edge, so at the cut it is (s + g) / 2s, rounded.
+TEST(Clip, ExactCutLandsOnTheGuardBandAtAnyMagnitude) {
+  const glass::ClipPlane& left = kPlanes[3];  // x >= −g·w
+  for (const float s : {1e12f, 1e20f, 1e30f, 3e38f, std::numeric_limits<float>::max()}) {
+    SCOPED_TRACE("s = " + std::to_string(double(s)));
+    const ClipVertex<1> in{vec4(s, -s, 0.5f, 1), {0.0f}}, out{vec4(-s, -s, 0.5f, 1), {1.0f}};
+    ASSERT_TRUE(glass::needs_exact_cut(3, in.position, out.position));
+    const ClipVertex<1> v = glass::intersect_edge_exact(in, out, left);
+    EXPECT_EQ(v.position, vec4(-kGuard, -s, 0.5f, 1));
+    EXPECT_EQ(v.varyings[0], float((double(s) + kGuard) / (2.0 * double(s))));
+  }
+}
+
+// ExactSum adds exactly: 1e30 + 1 − 1e30 is 1, and the sum of a float product's rounded value
+// and its error is the product to the last bit.
+TEST(Clip, ExactSumKeepsEveryBit) {
+  glass::ExactSum sum;
+  sum.add(1e30);
+  sum.add(1);
+  sum.add(-1e30);
+  EXPECT_EQ(sum.value(), 1.0);
+  glass::ExactSum product;
+  product.add_product(1.0 + 0x1p-52, 1.0 + 0x1p-52);  // 1 + 2^-51 + 2^-104: not a double
+  product.add(-1.0);
+  product.add(-0x1p-51);
+  EXPECT_EQ(product.value(), 0x1p-104);
 }
 
 }  // namespace

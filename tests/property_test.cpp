@@ -260,28 +260,70 @@ TEST(Property, EveryRandomSceneGivesFiniteColourAndDepth) {
   EXPECT_GT(drawn, 300u) << "some of the scenes do draw";
 }
 
-// KNOWN LIMIT (disabled so that the suite stays green): the same random triangles should each
-// cover no pixel more than once. intersect_edge now cuts from the outside end when the inside end
-// is over 2^16 times farther from the plane (before, t rounded to 1 and the "cut" was the outside
-// vertex: seed 60204, scene 113, (0.364, 1.84, -1e-7, 1e7) (1e-7, -0.650, 0.547, 1.31)
-// (1.47, -0.881, 0, 0)), which brought the overlapping scenes from 26 to 8 of 3,000. The 8 left all
-// mix coordinates near 1e20 to 3.4e38 with ones near 1: float's spacing there exceeds the guard
-// band, cut points land off their plane and clamp_to_volume squashes them into a polygon that is
-// no longer convex (e.g. scene 268). Clipping such triangles exactly needs wider arithmetic than
-// float for the distances (open).
-TEST(Property, DISABLED_EveryRandomTriangleCoversNoPixelTwice) {
+// (5) The same random triangles, 100,000 of them, each cover no pixel more than once. Until the
+// clipper cut extreme edges exactly (clip.hpp, "Exact cuts"), 8 of the first 3,000 did: all mixed
+// coordinates near 1e20 to 3.4e38 with ones near 1, where float's spacing exceeds the guard band,
+// so cut points landed off their plane and clamp_to_volume squashed them into a polygon that was
+// no longer convex (scene 268: (3.4e38, 1e-30, -0.516, 3e38) (-1.39, -1.03, -1e-20, -0.751)
+// (1e-30, 0.551, 1.93, -1.03), pixel 31,21 covered twice).
+TEST(Property, EveryRandomTriangleCoversNoPixelTwice) {
   const unsigned seed = 60204;
   std::mt19937 rng(seed);
-  constexpr int kSize = 32;
-  for (int scene = 0; scene < 3000; ++scene) {
+  constexpr int kSize = 32, kScenes = 100000;
+  std::vector<int> counts(kSize * kSize);
+  glass::RenderTarget target(kSize, kSize);
+  std::uint64_t drawn = 0;
+  for (int scene = 0; scene < kScenes; ++scene) {
     const std::vector<Vertex> v = extreme_triangle(rng, scene % 2 == 0);
-    SCOPED_TRACE(describe(seed, scene, v));
-    std::vector<int> counts(kSize * kSize, 0);
-    glass::RenderTarget target(kSize, kSize);
-    glass::draw(target, v, {0, 1, 2}, SceneShader{counts.data(), kSize}, {.depth_test = false});
+    std::fill(counts.begin(), counts.end(), 0);
+    const glass::DrawStats stats = glass::draw(target, v, {0, 1, 2}, SceneShader{counts.data(), kSize}, {.depth_test = false});
+    drawn += stats.fragments_generated > 0;
     const auto most = std::max_element(counts.begin(), counts.end());
-    EXPECT_LE(*most, 1) << "pixel " << (most - counts.begin()) % kSize << "," << (most - counts.begin()) / kSize;
+    ASSERT_LE(*most, 1) << describe(seed, scene, v) << ": pixel " << (most - counts.begin()) % kSize << ","
+                        << (most - counts.begin()) / kSize;
   }
+  EXPECT_GT(drawn, std::uint64_t(kScenes) / 10) << "some of the scenes do draw";
+}
+
+// (6) Shared edges at every scale: a random tetrahedron whose vertices mix coordinates from every
+// scale float has (x and y as in (4); w positive, from 1e-7 to 3.4e38 or ordinary; z in [0, w], so
+// the whole solid lies in front of the eye between the near and far planes). Its four faces share
+// every edge, and every ray from the eye enters it once and leaves it once, so at every pixel the
+// front-facing count minus the back-facing one is 0, and a pixel is covered twice or not at all:
+// a crack or an overlap along any shared edge, cut at the guard band or not, shows as ±1. (The
+// cuts at the guard band leave the solid open there, but no ray through the viewport passes it.)
+TEST(Property, RandomExtremeTetrahedraAreWatertight) {
+  const unsigned seed = 60206;
+  std::mt19937 rng(seed);
+  constexpr int kSize = 32, kScenes = 100000;
+  const float positive_w[] = {1e-7f, 1e7f, 1e20f, 1e30f, 3e38f, std::numeric_limits<float>::max()};
+  std::vector<int> signed_counts(kSize * kSize), counts(kSize * kSize);
+  glass::RenderTarget target(kSize, kSize);
+  std::uint64_t drawn = 0, clipped = 0;
+  for (int scene = 0; scene < kScenes; ++scene) {
+    std::vector<Vertex> v;
+    for (int k = 0; k < 4; ++k) {
+      const unsigned pick = rng() % 12;
+      const float w = pick < 6 ? positive_w[pick] : float(uniform(rng, 0.01, 2));
+      const float x = extreme(rng, scene % 2 == 0), y = extreme(rng, scene % 2 == 0);
+      v.push_back({vec4(x, y, float(double(w) * uniform(rng, 0, 1)), w), vec4(1)});
+    }
+    const std::vector<std::uint32_t> faces{0, 1, 2, 0, 3, 1, 0, 2, 3, 1, 3, 2};
+    std::fill(signed_counts.begin(), signed_counts.end(), 0);
+    std::fill(counts.begin(), counts.end(), 0);
+    glass::DrawStats stats = glass::draw(target, v, faces, SceneShader{signed_counts.data(), kSize, true}, {.depth_test = false});
+    glass::draw(target, v, faces, SceneShader{counts.data(), kSize}, {.depth_test = false});
+    drawn += stats.fragments_generated > 0;
+    clipped += stats.triangles_clipped > 0;
+    for (int i = 0; i < kSize * kSize; ++i) {
+      const int n = counts[std::size_t(i)], s = signed_counts[std::size_t(i)];
+      ASSERT_TRUE(s == 0 && (n == 0 || n == 2))
+          << describe(seed, scene, v) << ": pixel " << i % kSize << "," << i / kSize << " covered " << n
+          << " times, front minus back " << s;
+    }
+  }
+  EXPECT_GT(drawn, std::uint64_t(kScenes) / 10) << "some of the solids are seen";
+  EXPECT_GT(clipped, std::uint64_t(kScenes) / 10) << "some are cut at the guard band";
 }
 
 }  // namespace

@@ -452,12 +452,12 @@ TEST(StabilityGeometry, TriangleAroundTheViewportWithAllVerticesFarOutside) {
   }
 }
 
-// KNOWN BUG (disabled so that the suite stays green; see the issue-6 report): beyond about
-// 5e10 NDC, where float's spacing exceeds the guard band itself, the clipper's distances
-// x + g·w lose g, the guard-band cut points land up to g away from the true ones, and pixels
-// inside the triangle are missed (at 1e15: pixels 0..4 of row 30 on this 80 × 60 viewport).
-TEST(StabilityGeometry, DISABLED_TriangleAroundTheViewportWithAllVerticesBeyondFloatResolutionOfTheGuardBand) {
-  for (const float s : {1e12f, 1e15f, 1e30f, 3e38f}) {
+// Beyond about 5e10 NDC float's spacing exceeds the guard band itself: the float distances
+// x + g·w lose g, and the float cut points landed up to g away from the true ones, missing
+// pixels inside the triangle (at 1e15: pixels 0..4 of row 30 on this 80 × 60 viewport). Such
+// edges are cut exactly (clip.hpp, "Exact cuts"), up to float's largest value.
+TEST(StabilityGeometry, TriangleAroundTheViewportWithAllVerticesBeyondFloatResolutionOfTheGuardBand) {
+  for (const float s : {1e11f, 1e12f, 1e15f, 1e20f, 1e30f, 3e38f, std::numeric_limits<float>::max()}) {
     SCOPED_TRACE("magnitude " + std::to_string(double(s)));
     expect_matches_ray_cast({vec4(-s, -s, 0.5f, 1), vec4(s, -s, 0.5f, 1), vec4(0, s, 0.5f, 1)});
   }

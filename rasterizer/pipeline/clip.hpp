@@ -59,16 +59,28 @@ inline ClipPlanes make_clip_planes(float guard_x, float guard_y) {
 template <int N>
 struct ClipPolygon {
   std::array<ClipVertex<N>, kMaxClipVertices> vertices;
+  // exact_edge[i]: the edge from vertex i to the next is a piece of a triangle edge with an end
+  // far beyond the guard band, cut exactly there (see "Exact cuts" below).
+  std::array<bool, kMaxClipVertices> exact_edge{};
   int count = 0;
 };
 
 enum class ClipResult { inside, outside, clipped };
 
+// Which side of the plane p is on: the distance in double, whose sign is exact (its at most
+// two nonzero terms are exact products, and rounding their sum keeps its sign). The float
+// distance can round x + g·w to the wrong side when x ≈ −g·w.
+inline bool inside(const ClipPlane& plane, const vec4& p) {
+  double d = double(plane.offset);
+  for (int k = 0; k < 4; ++k) d += double(plane.normal[k]) * double(p[k]);
+  return d >= 0;
+}
+
 // Which planes a point is outside of, one bit per plane (Cohen and Sutherland's outcode).
 inline unsigned outcode(const ClipPlanes& planes, const vec4& p) {
   unsigned code = 0;
   for (int i = 0; i < kClipPlaneCount; ++i)
-    if (!(planes[i].distance(p) >= 0)) code |= 1u << i;
+    if (!inside(planes[i], p)) code |= 1u << i;
   return code;
 }
 
@@ -94,37 +106,138 @@ ClipVertex<N> intersect_edge(const ClipVertex<N>& in, const ClipVertex<N>& out, 
   return v;
 }
 
-// The same cut in double, for the edges where float overflows: a finite vertex can lie
-// beyond float's range from a plane (w = 5e36 against a guard band of g = 8192: g·w = 4e40)
-// or from the other end (x from −3e38 to 3e38), and the float cut is then NaN. In double
-// nothing overflows (|distance| <= 3.4e38 · (1 + g) < 1e308), and the cut point lies between
-// the edge's ends (t in [0, 1]), so it is finite again as a float.
-template <int N>
-ClipVertex<N> intersect_edge_wide(const ClipVertex<N>& in, const ClipVertex<N>& out, const ClipPlane& plane) {
-  const auto distance = [&](const vec4& p) {
-    return double(plane.normal.x) * p.x + double(plane.normal.y) * p.y + double(plane.normal.z) * p.z +
-           double(plane.normal.w) * p.w + double(plane.offset);
-  };
-  const double d_in = distance(in.position), d_out = distance(out.position);
-  const double t = d_in / (d_in - d_out);
-  ClipVertex<N> v;
+// --- Exact cuts --------------------------------------------------------------------------
+//
+// The float cut above is accurate to float's rounding of the edge's own coordinates, which is
+// enough when the edge is of ordinary size next to the w of its ends. It fails beyond that:
+// a triangle around the viewport with its vertices at x = ±1e15 NDC computes x + g·w as x
+// (float's spacing at 1e15 is 6.7e7, the guard band g a few thousand), cuts at x = 0 instead
+// of x = −g·w, and misses pixels; a vertex at w = 3e38 beside one at w = 1 cuts points off
+// their plane that the clamp then squashes into a polygon that is no longer convex.
+//
+// Such edges are cut exactly instead. Every clip coordinate is a float, and for every plane
+// here the distance n·p + offset has at most two terms that are not zero, each a product of two
+// floats: exact in double (24 + 24 bits), so the distances are kept as exact sums of doubles
+// (Shewchuk's expansions: "Adaptive precision floating-point arithmetic and fast robust
+// geometric predicates", 1997, with Knuth's TwoSum and the product's error from an explicit
+// fma). The cut point (d_in·out − d_out·in) / (d_in − d_out) is then formed exactly,
+// coordinate by coordinate, as such a sum, rounded once to double, divided in double and
+// rounded to float: each coordinate is within float's rounding of the true point on the
+// true edge, whatever the magnitudes (nothing overflows or underflows a double: |d·p| ≤ 1e83).
+//
+// Which edges:
+// - those whose largest coordinate exceeds kExactCutRatio times the w that sets the cut's scale
+//   (the smaller w for the guard band and far planes, whose cuts lie between the ends' w; the
+//   larger for the w and near planes, whose cut w is fixed by the plane);
+// - at the guard band, every piece of a triangle's edge that has an end in front of the eye
+//   more than kFarBeyondGuardBand times the guard band out (far_beyond_guard_band). Two such
+//   edges meeting out there are nearly parallel where they cross the band, 2^17 pixels from
+//   the viewport, and float's rounding of a cut on a piece of them (cut at another plane
+//   first, so of ordinary length) moves it along the band by pixels: the pieces then cross
+//   inside it, a bow tie whose fan covers pixels twice (tests/property_test.cpp,
+//   RandomExtremeTetrahedraAreWatertight, found one in 100,000). The polygon carries, for each
+//   of its edges, whether it is a piece of such a triangle edge (ClipPolygon::exact_edge);
+// - every edge whose float cut overflowed.
+// Each test is a function of the triangle edge and the plane alone, so two triangles sharing an
+// edge still cut it identically, and ordinary triangles keep the float cut's bits: no golden
+// image changed (cutting every edge at the guard band exactly did change one: the ground plane
+// of images/golden/texture_filtering.png, whose guard-band cuts have ratios up to 64,272).
+inline constexpr float kExactCutRatio = 0x1p16f;
+
+// An exact sum of doubles, nonoverlapping and in increasing magnitude (zeros dropped).
+struct ExactSum {
+  std::array<double, 16> terms{};  // a cut adds at most 8 terms; each add keeps at most one more
+  int count = 0;
+  // Shewchuk's Grow-Expansion: adds x exactly.
+  void add(double x) {
+    int kept = 0;
+    for (int i = 0; i < count; ++i) {
+      const double sum = x + terms[std::size_t(i)];
+      const double b_virtual = sum - x, a_virtual = sum - b_virtual;  // TwoSum (Knuth)
+      const double error = (x - a_virtual) + (terms[std::size_t(i)] - b_virtual);
+      x = sum;
+      if (error != 0) terms[std::size_t(kept++)] = error;
+    }
+    count = kept;
+    if (x != 0 || count == 0) terms[std::size_t(count++)] = x;
+  }
+  // Adds a·b exactly: the rounded product and its error, which fma gives exactly.
+  void add_product(double a, double b) {
+    const double p = a * b;
+    add(p);
+    add(std::fma(a, b, -p));
+  }
+  // Adds s·f exactly for every term of s.
+  void add_scaled(const ExactSum& s, double f) {
+    for (int i = 0; i < s.count; ++i) add_product(s.terms[std::size_t(i)], f);
+  }
+  // The sum rounded to double (to within a few units in the last place), smallest terms first.
+  double value() const {
+    double v = 0;
+    for (int i = 0; i < count; ++i) v += terms[std::size_t(i)];
+    return v;
+  }
+};
+
+// The plane's distance to p, exactly.
+inline ExactSum exact_distance(const ClipPlane& plane, const vec4& p) {
+  ExactSum d;
   for (int k = 0; k < 4; ++k)
-    v.position[k] = float(double(in.position[k]) + t * (double(out.position[k]) - double(in.position[k])));
-  for (int k = 0; k < N; ++k)
-    v.varyings[k] = float(double(in.varyings[k]) + t * (double(out.varyings[k]) - double(in.varyings[k])));
+    if (plane.normal[k] != 0) d.add(double(plane.normal[k]) * double(p[k]));  // float × float: exact
+  if (plane.offset != 0) d.add(double(plane.offset));
+  return d;
+}
+
+// The edge in → out cut exactly at the plane (d_in >= 0 > d_out exactly), rounded to float.
+template <int N>
+ClipVertex<N> intersect_edge_exact(const ClipVertex<N>& in, const ClipVertex<N>& out, const ClipPlane& plane) {
+  const ExactSum d_in = exact_distance(plane, in.position), d_out = exact_distance(plane, out.position);
+  ExactSum denominator = d_in;  // d_in − d_out > 0
+  for (int i = 0; i < d_out.count; ++i) denominator.add(-d_out.terms[std::size_t(i)]);
+  const double den = denominator.value();
+  const auto cut = [&](float a_in, float a_out) {  // (d_in·a_out − d_out·a_in) / (d_in − d_out)
+    ExactSum numerator;
+    numerator.add_scaled(d_in, double(a_out));
+    numerator.add_scaled(d_out, -double(a_in));
+    return float(numerator.value() / den);
+  };
+  ClipVertex<N> v;
+  for (int k = 0; k < 4; ++k) v.position[k] = cut(in.position[k], out.position[k]);
+  for (int k = 0; k < N; ++k) v.varyings[k] = cut(in.varyings[k], out.varyings[k]);
   return v;
 }
 
-// intersect_edge, falling back to intersect_edge_wide where float overflowed (every finite
-// input takes the float path bit for bit as before; only NaN or infinite results take the other).
+// Does the edge a–b need the exact cut at `plane` (see above)? Plane 0 is w >= kMinW, 1 the near one.
+inline constexpr double kFarBeyondGuardBand = 256;
+
+// Is p in front of the eye and more than kFarBeyondGuardBand times the guard band out?
+inline bool far_beyond_guard_band(const ClipPlanes& planes, const vec4& p) {
+  const double reach = kFarBeyondGuardBand * double(p.w);
+  return p.w > 0 && (std::abs(double(p.x)) > reach * planes.guard_x || std::abs(double(p.y)) > reach * planes.guard_y);
+}
+
+inline bool needs_exact_cut(int plane_index, const vec4& a, const vec4& b) {
+  float largest = 0;
+  for (int k = 0; k < 4; ++k) largest = std::max({largest, std::abs(a[k]), std::abs(b[k])});
+  const float scale = plane_index <= 1 ? std::max(std::abs(a.w), std::abs(b.w)) : std::min(std::abs(a.w), std::abs(b.w));
+  return !(largest <= kExactCutRatio * scale);
+}
+
+// The cut of edge in → out at plane `plane_index`: exact where needs_exact_cut says so or the
+// float cut overflowed (a finite vertex can lie beyond float's range from a plane: w = 5e36
+// against g = 8192, g·w = 4e40); else the float cut, bit for bit as before.
 template <int N>
-ClipVertex<N> cut_edge(const ClipPlane& plane, const ClipVertex<N>& in, const ClipVertex<N>& out, float d_in,
-                       float d_out) {
+ClipVertex<N> cut_edge(const ClipPlanes& planes, int plane_index, const ClipVertex<N>& in, const ClipVertex<N>& out,
+                       float d_in, float d_out, bool exact_edge) {
+  const ClipPlane& plane = planes[plane_index];
+  if ((exact_edge && plane_index >= 3) || needs_exact_cut(plane_index, in.position, out.position) ||
+      !(d_in >= 0 && d_out < 0))
+    return intersect_edge_exact(in, out, plane);
   ClipVertex<N> v = intersect_edge(in, out, d_in, d_out);
   bool finite = std::isfinite(d_in) && std::isfinite(d_out);
   for (int k = 0; k < 4; ++k) finite = finite && std::isfinite(v.position[k]);
   for (int k = 0; k < N; ++k) finite = finite && std::isfinite(v.varyings[k]);
-  return finite ? v : intersect_edge_wide(in, out, plane);
+  return finite ? v : intersect_edge_exact(in, out, plane);
 }
 
 // One Sutherland-Hodgman pass: keeps the part of `in` inside `plane`.
@@ -135,19 +248,23 @@ ClipVertex<N> cut_edge(const ClipPlane& plane, const ClipVertex<N>& in, const Cl
 // capacity are dropped. Each vertex kept is inside the planes passed so far, so the polygon
 // still is (found by fuzz/, the rasterizer target: it overflowed the array).
 template <int N>
-void clip_polygon_against(const ClipPlane& plane, const ClipPolygon<N>& in, ClipPolygon<N>& out) {
+void clip_polygon_against(const ClipPlanes& planes, int plane_index, const ClipPolygon<N>& in, ClipPolygon<N>& out) {
+  const ClipPlane& plane = planes[plane_index];
   out.count = 0;
-  const auto keep = [&out](const ClipVertex<N>& v) {
-    if (out.count < kMaxClipVertices) out.vertices[out.count++] = v;
+  // Each vertex kept with whether the edge from it is a piece of an exact_edge: a → b and a → cut
+  // are pieces of a → b, the cut → b entering again too; the edge leaving an exit cut lies on the plane.
+  const auto keep = [&out](const ClipVertex<N>& v, bool exact_edge) {
+    if (out.count < kMaxClipVertices) out.vertices[out.count] = v, out.exact_edge[out.count++] = exact_edge;
   };
   for (int i = 0; i < in.count; ++i) {
     const ClipVertex<N>& a = in.vertices[i];
     const ClipVertex<N>& b = in.vertices[(i + 1) % in.count];
+    const bool exact = in.exact_edge[i];
     const float da = plane.distance(a.position), db = plane.distance(b.position);
-    const bool a_in = da >= 0, b_in = db >= 0;
-    if (a_in) keep(a);
-    if (a_in && !b_in) keep(cut_edge(plane, a, b, da, db));
-    if (!a_in && b_in) keep(cut_edge(plane, b, a, db, da));
+    const bool a_in = inside(plane, a.position), b_in = inside(plane, b.position);
+    if (a_in) keep(a, exact);
+    if (a_in && !b_in) keep(cut_edge(planes, plane_index, a, b, da, db, exact), false);
+    if (!a_in && b_in) keep(cut_edge(planes, plane_index, b, a, db, da, exact), exact);
   }
 }
 
@@ -204,12 +321,15 @@ ClipResult clip_triangle(const ClipVertex<N>& a, const ClipVertex<N>& b, const C
     out.count = 0;
     return ClipResult::outside;
   }
+  const bool far[3] = {far_beyond_guard_band(planes, a.position), far_beyond_guard_band(planes, b.position),
+                       far_beyond_guard_band(planes, c.position)};
+  for (int k = 0; k < 3; ++k) out.exact_edge[k] = far[k] || far[(k + 1) % 3];
   ClipPolygon<N> scratch;
   for (int i = 0; i < kClipPlaneCount && out.count > 0; ++i) {
     if (((ca | cb | cc) & (1u << i)) == 0) continue;
-    clip_polygon_against(planes[i], out, scratch);
+    clip_polygon_against(planes, i, out, scratch);
     out.count = scratch.count;
-    for (int k = 0; k < scratch.count; ++k) out.vertices[k] = scratch.vertices[k];
+    for (int k = 0; k < scratch.count; ++k) out.vertices[k] = scratch.vertices[k], out.exact_edge[k] = scratch.exact_edge[k];
   }
   if (out.count < 3) {
     out.count = 0;

@@ -33,8 +33,11 @@ namespace glass {
 // The viewport (where NDC lands) and the pixels a draw may write (viewport ∩ scissor ∩ target).
 inline Rect draw_viewport(const RenderTarget& target, const DrawOptions& options) {
   const Rect vp = options.viewport.value_or(target.rect());
-  if (vp.width() < 1 || vp.height() < 1 || vp.width() > kMaxViewportSize || vp.height() > kMaxViewportSize ||
-      std::abs(vp.x0) > kMaxViewportSize || std::abs(vp.y0) > kMaxViewportSize)
+  // In 64 bits: x1 − x0 and |x0| overflow int for INT_MIN (tests/settings_table_test.cpp).
+  const std::int64_t width = std::int64_t(vp.x1) - vp.x0, height = std::int64_t(vp.y1) - vp.y0;
+  const auto outside = [](std::int64_t v) { return v < -kMaxViewportSize || v > kMaxViewportSize; };
+  if (width < 1 || height < 1 || width > kMaxViewportSize || height > kMaxViewportSize || outside(vp.x0) ||
+      outside(vp.y0))
     throw Error("draw: viewport [" + std::to_string(vp.x0) + ", " + std::to_string(vp.x1) + ") x [" +
                 std::to_string(vp.y0) + ", " + std::to_string(vp.y1) + ") is out of range");
   return vp;
@@ -106,6 +109,38 @@ GLASS_INLINE_FRAGMENT inline void process_fragment(RenderTarget& target, const S
     trace->written = true;
 }
 
+// Which vertex of a clipped polygon its fan starts from. The polygon is convex, but its
+// vertices snap to the subpixel grid, and where three of them are nearly in line (a vertex
+// 1e-7 from the near plane, beside the cut points on that plane) the middle one can snap
+// past the line: the fan from vertex 0 then holds a triangle of the opposite winding, a sliver
+// that covers a pixel centre a second time (tests/property_test.cpp found one in 100,000). A
+// polygon with one such reflex vertex is still star-shaped from it, so the fan starts at the
+// first vertex from which every fan triangle keeps the polygon's winding (or is degenerate):
+// vertex 0 for every polygon that stays convex when snapped, so those keep their bits.
+template <int N>
+int fan_apex(const ClipPolygon<N>& polygon, const Rect& viewport, int subpixel_bits) {
+  const int n = polygon.count;
+  std::array<std::array<std::int64_t, 2>, kMaxClipVertices> w;
+  for (int i = 0; i < n; ++i) w[std::size_t(i)] = snap_to_window(polygon.vertices[std::size_t(i)].position, viewport, subpixel_bits);
+  const auto cross = [&](int a, int b, int c) {  // twice the signed area of (a, b, c): < 2^57 each
+    const auto& p = w[std::size_t(a)];
+    const auto& q = w[std::size_t(b)];
+    const auto& r = w[std::size_t(c)];
+    return (q[0] - p[0]) * (r[1] - p[1]) - (r[0] - p[0]) * (q[1] - p[1]);
+  };
+  std::int64_t total = 0;  // the fan from 0's signed areas sum to the polygon's (< 2^61 for 10 vertices)
+  for (int k = 1; k + 1 < n; ++k) total += cross(0, k, k + 1);
+  for (int apex = 0; apex < n; ++apex) {
+    bool same_winding = true;
+    for (int k = 1; k + 1 < n && same_winding; ++k) {
+      const std::int64_t c = cross(apex, (apex + k) % n, (apex + k + 1) % n);
+      same_winding = total > 0 ? c >= 0 : c <= 0;
+    }
+    if (same_winding) return apex;
+  }
+  return 0;  // not star-shaped from any vertex (never seen): the fan from vertex 0, as before
+}
+
 // Primitive assembly, clipping and setup of input triangle i: calls emit(t, fan, clipped)
 // for each triangle of the clipped polygon's fan that setup keeps.
 template <class V, class Emit>
@@ -127,11 +162,12 @@ void set_up_primitive(const std::vector<VertexOut<V>>& shaded, std::span<const s
     return;
   }
   if (clipped == ClipResult::clipped) ++stats.triangles_clipped;
-  for (int k = 1; k + 1 < polygon.count; ++k) {  // the clipped polygon as a fan
-    Triangle<N> t;                               // setup
-    const SetupResult setup = setup_triangle(polygon.vertices[0], polygon.vertices[std::size_t(k)],
-                                             polygon.vertices[std::size_t(k) + 1], corners[0].varyings, viewport, cull, t,
-                                             subpixel_bits);
+  const int n = polygon.count, apex = n > 3 ? fan_apex(polygon, viewport, subpixel_bits) : 0;
+  for (int k = 1; k + 1 < n; ++k) {  // the clipped polygon as a fan
+    Triangle<N> t;                   // setup
+    const SetupResult setup = setup_triangle(polygon.vertices[std::size_t(apex)], polygon.vertices[std::size_t((apex + k) % n)],
+                                             polygon.vertices[std::size_t((apex + k + 1) % n)], corners[0].varyings, viewport,
+                                             cull, t, subpixel_bits);
     if (setup == SetupResult::culled) ++stats.triangles_culled;
     if (setup == SetupResult::zero_area) ++stats.triangles_zero_area;
     if (setup != SetupResult::ok) continue;

@@ -105,6 +105,18 @@ inline EdgeEquation make_edge(const std::array<std::int64_t, 2>& from, const std
   return e;
 }
 
+// The clip-space point p (w >= kMinW, inside the guard band) in window coordinates, snapped to
+// 1/2^subpixel_bits pixel, in 1/256 pixel units. The divide and the viewport transform in
+// double: the snapped position is the correctly rounded one, and the same in every build.
+inline std::array<std::int64_t, 2> snap_to_window(const vec4& p, const Rect& viewport, int subpixel_bits) {
+  const double inv_w = 1.0 / double(p.w);
+  const double x = viewport.x0 + (double(p.x) * inv_w + 1.0) * 0.5 * viewport.width();
+  const double y = viewport.y0 + (1.0 - double(p.y) * inv_w) * 0.5 * viewport.height();
+  GLASS_DCHECK(std::abs(x) <= 2 * kGuardBandPixels && std::abs(y) <= 2 * kGuardBandPixels,
+               "window (" + std::to_string(x) + ", " + std::to_string(y) + ") is outside the guard band");
+  return {snap_to_subpixels(x, subpixel_bits), snap_to_subpixels(y, subpixel_bits)};
+}
+
 // Sets up the triangle (a, b, c), already clipped, with `provoking` the original
 // triangle's first vertex. The winding is the one the vertex stage produced. Vertices snap
 // to 1/2^subpixel_bits pixel (DrawOptions::subpixel_bits; 8, the default, is 1/256).
@@ -116,14 +128,8 @@ SetupResult setup_triangle(const ClipVertex<N>& a, const ClipVertex<N>& b, const
   for (int i = 0; i < 3; ++i) {
     const vec4& p = v[i]->position;
     GLASS_DCHECK(p.w >= kMinW, "clip w = " + std::to_string(p.w) + ": the clipper let through a vertex behind the eye");
-    // The divide and the viewport transform in double: the snapped position is the
-    // correctly rounded one, and the same in every build.
     const double inv_w = 1.0 / double(p.w);
-    const double x = viewport.x0 + (double(p.x) * inv_w + 1.0) * 0.5 * viewport.width();
-    const double y = viewport.y0 + (1.0 - double(p.y) * inv_w) * 0.5 * viewport.height();
-    GLASS_DCHECK(std::abs(x) <= 2 * kGuardBandPixels && std::abs(y) <= 2 * kGuardBandPixels,
-                 "window (" + std::to_string(x) + ", " + std::to_string(y) + ") is outside the guard band");
-    t.window[i] = {snap_to_subpixels(x, subpixel_bits), snap_to_subpixels(y, subpixel_bits)};
+    t.window[i] = snap_to_window(p, viewport, subpixel_bits);
     t.z[i] = float(std::clamp(double(p.z) * inv_w, 0.0, 1.0));
     t.q[i] = float(inv_w);
     t.varyings[i] = v[i]->varyings;
