@@ -163,8 +163,16 @@ def vert(x, y, z, w, c=(1, 0, 0, 1), uv=(0, 0)):
     return struct.pack("<10f", x, y, z, w, *c, *uv)
 
 
-def head(w, h, flags, more):
-    return bytes([w - 1, h - 1, flags, more])
+def head(w, h, flags, more, threads=1, tile=4, mode=0):
+    """Bytes 0-7: the target, the draw's flags, and the mode compared with the single-threaded one."""
+    return bytes([w - 1, h - 1, flags, more, threads - 1]) + struct.pack("<H", tile - 4) + bytes([mode])
+
+
+SCANLINE, SCALAR, WIDE = 1, 1 << 1, 2 << 1
+
+
+def subpixel(bits):
+    return (bits + 1) << 3
 
 
 tri = vert(-0.5, -0.5, 0.5, 1, (1, 0, 0, 1), (0, 0)) + vert(0.5, -0.5, 0.5, 1, (0, 1, 0, 1), (1, 0)) + \
@@ -196,5 +204,10 @@ out("rasterizer", "indexed_quad.bin", head(16, 16, depth | 128, 2) + bytes([1]) 
 out("rasterizer", "sliver.bin", head(64, 64, depth, 3) +
     vert(-1, -1, 0.5, 1) + vert(1, 1, 0.5, 1) + vert(-0.999, -0.99899, 0.5, 1))
 out("rasterizer", "depth_equal_cleared_half.bin", head(16, 16, depth, 4 | 128) + tri + tri)
+out("rasterizer", "tiles_16_threads_scanline.bin", head(64, 64, depth, 1, threads=16, tile=8, mode=SCANLINE) +
+    tri + vert(-1, -1, 0.2, 1) + vert(1, -1, 0.4, 1) + vert(1, 1, 0.6, 1))
+out("rasterizer", "one_big_tile_wide.bin", head(64, 48, depth | (1 << 3), 2, threads=3, tile=4096, mode=WIDE) + tri)
+out("rasterizer", "subpixel_bits_2_scalar.bin", head(32, 32, depth, 3, threads=2, tile=5, mode=SCALAR | subpixel(2)) +
+    vert(-0.9, -0.7, 0.3, 1) + vert(0.8, -0.75, 0.6, 1.5) + vert(0.1, 0.9, 0.2, 0.7))
 out("rasterizer", "wide_w_range.bin", head(64, 64, depth | (1 << 5), 2 << 3) +
     vert(-1e-19, -1e-19, 0, 1e-19) + vert(3e38, -3e38, 3e38, 3e38) + vert(0, 1, 0.5, 1))

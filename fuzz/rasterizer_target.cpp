@@ -10,10 +10,16 @@
 //               must not be NaN but may be ±∞ where the true derivative overflows float),
 //               bit 5 viewport, bit 6 scissor,
 //               bit 7 depth cleared to 0.5 instead of 1
-// The draw is the single-threaded scalar path (the specification); the same input is then
-// drawn by the wide path at one thread and at two (4x2 blocks in SIMD lanes, tiles of
-// 4 + (byte 0 % 13) pixels), and each must give the same colour and depth bits, statistics
-// and counters.
+//   byte 4      threads of the mode under test: 1 + b % 16
+//   byte 5, 6   uint16 tile size of the mode under test: 4 + v % 4093 (4 to 4096)
+//   byte 7      bit 0 rasterizer of the mode under test (half-space, scanline), bits 1-2 its
+//               shading path (automatic, scalar, wide, wide), bits 3-6 subpixel bits for both
+//               draws (0: the default 8; else (v − 1) % 9, 0 to 8), bit 7 unused
+// The input is drawn twice: in the single-threaded mode a student steps through (threads 1,
+// the half-space rasterizer, the scalar path: the specification), and in the mode under test
+// (bytes 4-7); when that mode's shading is not the wide path, a third time by the wide path at
+// its thread count and tile size. Every draw must give the same colour and depth bits,
+// statistics and simulation counters as the first.
 //   viewport    (bit 5) int16 x0, y0, width, height: anything, out-of-range ones included
 //               (draw refuses those with glass::Error)
 //   scissor     (bit 6) int8 x0, y0, x1, y1
@@ -157,6 +163,16 @@ int fuzz_rasterizer(const std::uint8_t* data, std::size_t size) {
     options.scissor = Rect{x0, y0, x1, y1};
   }
   const float clear_depth = more & 128 ? 0.5f : 1.0f;
+  // The mode under test, and the subpixel bits of both draws.
+  const int threads = 1 + in.get<std::uint8_t>() % 16;
+  const int tile_size = 4 + in.get<std::uint16_t>() % 4093;
+  const std::uint8_t mode = in.get<std::uint8_t>();
+  const int subpixel_field = (mode >> 3) & 15;
+  options.subpixel_bits = subpixel_field == 0 ? kSubpixelBits : (subpixel_field - 1) % 9;
+  DrawOptions under_test = options;
+  under_test.threads = threads, under_test.tile_size = tile_size;
+  under_test.rasterizer = mode & 1 ? Rasterizer::scanline : Rasterizer::halfspace;
+  under_test.shading = std::array{ShadingPath::automatic, ShadingPath::scalar, ShadingPath::wide, ShadingPath::wide}[(mode >> 1) & 3];
 
   std::vector<FuzzVertex> vertices;
   std::vector<std::uint32_t> indices;
@@ -177,7 +193,7 @@ int fuzz_rasterizer(const std::uint8_t* data, std::size_t size) {
   const vec4 clear_color(0.25f, 0.5f, 0.75f, 1.0f);
   target.clear(clear_color, clear_depth);
   DrawStats s;
-  options.threads = 1;
+  options.threads = 1, options.rasterizer = Rasterizer::halfspace, options.shading = ShadingPath::scalar;
   const SimulationCounters before = counters();
   try {
     s = draw(target, vertices, indices, shader, options);
@@ -186,24 +202,31 @@ int fuzz_rasterizer(const std::uint8_t* data, std::size_t size) {
   }
   const SimulationCounters counted = counters() - before;
 
-  // The wide path, at one thread and at two, against the scalar path's bits.
-  for (const int threads : {1, 2}) {
-    RenderTarget wide(width, height, TargetOptions{.depth = bool(flags & 1)});
-    wide.clear(clear_color, clear_depth);
-    DrawOptions o = options;
-    o.threads = threads, o.shading = ShadingPath::wide, o.tile_size = 4 + int((size ? data[0] : 0) % 13);
+  // The mode under test (and the wide path at its threads and tile size) against the
+  // single-threaded mode's bits.
+  std::vector<DrawOptions> modes{under_test};
+  if (under_test.shading != ShadingPath::wide) {
+    modes.push_back(under_test);
+    modes.back().shading = ShadingPath::wide, modes.back().rasterizer = Rasterizer::halfspace;
+  }
+  for (const DrawOptions& o : modes) {
+    RenderTarget other(width, height, TargetOptions{.depth = bool(flags & 1)});
+    other.clear(clear_color, clear_depth);
     const SimulationCounters start = counters();
-    const DrawStats ws = draw(wide, vertices, indices, shader, o);
-    const SimulationCounters wide_counted = counters() - start;
-    const std::string where = cat("the wide path at ", std::to_string(threads), " thread(s), tile ",
-                                  std::to_string(o.tile_size), " differs from the scalar path");
-    fail_if_not(ws == s, cat(where, " in its statistics"));
-    fail_if_not(wide_counted == counted, cat(where, " in its counters"));
+    const DrawStats os = draw(other, vertices, indices, shader, o);
+    const SimulationCounters other_counted = counters() - start;
+    const char* paths[] = {"automatic", "scalar", "wide"};
+    const std::string where =
+        cat("threads ", std::to_string(o.threads), ", tile ", std::to_string(o.tile_size), ", ",
+            o.rasterizer == Rasterizer::scanline ? "scanline" : "half-space", ", ", paths[int(o.shading)],
+            " shading differs from the single-threaded mode");
+    fail_if_not(os == s, cat(where, " in its statistics"));
+    fail_if_not(other_counted == counted, cat(where, " in its counters"));
     for (int y = 0; y < height; ++y)
       for (int x = 0; x < width; ++x) {
-        const bool same_color = std::memcmp(&wide.color(x, y), &target.color(x, y), sizeof(vec4)) == 0;
+        const bool same_color = std::memcmp(&other.color(x, y), &target.color(x, y), sizeof(vec4)) == 0;
         const bool same_depth =
-            !target.has_depth() || std::memcmp(&wide.depth(x, y), &target.depth(x, y), sizeof(float)) == 0;
+            !target.has_depth() || std::memcmp(&other.depth(x, y), &target.depth(x, y), sizeof(float)) == 0;
         if (!same_color || !same_depth)
           fail_if_not(false, cat(where, " at pixel (", std::to_string(x), ", ", std::to_string(y), ")"));
       }

@@ -6,6 +6,7 @@
 # fuzz/corpus/<target>/ and the regressions fuzz/crashes/<target>/, read-only; what it
 # discovers goes to build/fuzz/corpus/<target>/, so CI never grows the committed corpus.
 # Exits non-zero when any target finds a crash, saying where the input is and how to keep it.
+# FUZZ_RUNS=N also stops each target after N executions (scripts/fuzz_long.sh: 10^6 each).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
@@ -42,17 +43,21 @@ for t in "${targets[@]}"; do
   mkdir -p "$work" "$artifacts" "fuzz/crashes/$t"
   dict=()
   [ -f "fuzz/$t.dict" ] && dict=(-dict="fuzz/$t.dict")
-  echo "fuzz: $t for ${seconds}s"
+  runs=()
+  [ -n "${FUZZ_RUNS:-}" ] && runs=(-runs="$FUZZ_RUNS")
+  echo "fuzz: $t for ${seconds}s${FUZZ_RUNS:+ or $FUZZ_RUNS executions}"
+  start=$(date +%s)
   # The first corpus directory is where libFuzzer writes new inputs: the scratch one.
   # Leaks count, except inside OpenImageIO (fuzz/lsan.supp says why).
   if ! UBSAN_OPTIONS=print_stacktrace=1 LSAN_OPTIONS="suppressions=$PWD/fuzz/lsan.supp:print_suppressions=0" \
       "build/asan/fuzz/${t}_fuzzer" "$work" "fuzz/corpus/$t" "fuzz/crashes/$t" "${dict[@]}" \
-      -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+      -max_total_time="$seconds" "${runs[@]}" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
       -artifact_prefix="$artifacts/" 2>"build/fuzz/$t.log"; then
     failed+=("$t")
     grep -E "ERROR|what\(\)|GLASS_DCHECK|runtime error|SUMMARY|Test unit written" "build/fuzz/$t.log" | head -n 8 || true
   fi
   grep -E "^stat::(number_of_executed_units|average_exec_per_sec)|DONE" "build/fuzz/$t.log" | tail -n 3 || true
+  echo "fuzz: $t took $(($(date +%s) - start)) s"
 done
 
 if ((${#failed[@]})); then
