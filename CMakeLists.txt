@@ -51,6 +51,7 @@ add_library(glass
   rasterizer/scene/render_variants_phong.cpp
   rasterizer/scene/render_variants_unlit.cpp
   rasterizer/scene/scene.cpp
+  rasterizer/settings.cpp
   rasterizer/scene/scene_file.cpp
   rasterizer/scene/showcase.cpp
   rasterizer/texture/image.cpp

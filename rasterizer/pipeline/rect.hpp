@@ -15,8 +15,11 @@ struct Rect {
   friend bool operator==(const Rect&, const Rect&) = default;
 };
 
+// Empty when they do not overlap, and then of width and height 0 (never negative, so width()
+// cannot overflow for a rectangle from INT_MIN to INT_MAX: tests/settings_table_test.cpp).
 inline Rect intersect(const Rect& a, const Rect& b) {
-  return {std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1), std::min(a.y1, b.y1)};
+  const int x0 = std::max(a.x0, b.x0), y0 = std::max(a.y0, b.y0);
+  return {x0, y0, std::max(x0, std::min(a.x1, b.x1)), std::max(y0, std::min(a.y1, b.y1))};
 }
 
 }  // namespace glass

@@ -11,6 +11,7 @@
 #include "../geometry/gltf.hpp"
 #include "../geometry/obj.hpp"
 #include "../geometry/shapes.hpp"
+#include "../settings.hpp"
 #include "../shading/camera.hpp"
 #include "debug_views.hpp"
 #include "render_variants.hpp"
@@ -173,6 +174,7 @@ std::unique_ptr<RenderJob> begin_render(const Scene& scene, const RenderOptions&
   job->threads = options.threads.value_or(scene.settings.threads);
   job->factor = job->samples == 64 ? 8 : job->samples == 16 ? 4 : job->samples == 4 ? 2 : 1;
   check_options(scene, *job);
+  check_scene(scene);  // every numeric setting (settings.hpp), also for a Scene built in C++
 
   TextureCache textures;
   const bool view_needs_tangents =

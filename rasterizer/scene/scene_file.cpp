@@ -31,6 +31,7 @@
 #include "../error.hpp"
 #include "../pipeline/setup.hpp"
 #include "../pipeline/tiles.hpp"  // kMaxThreads
+#include "../settings.hpp"
 
 namespace glass {
 
@@ -456,12 +457,9 @@ class Parser {
     if (!(c.far > c.near))
       fail(j.contains("far") ? path_member(path, "far") : path_member(path, "near"),
            "needs far > near, got near " + std::to_string(c.near) + " and far " + std::to_string(c.far));
-    // glm::lookAt divides by |target − eye| and |(target − eye) × up|: both must be non-zero.
-    const vec3 forward = c.target - c.eye;
-    if (!(glm::length(forward) > 0))
+    if (!camera_looks_somewhere(c))
       fail(j.contains("target") ? path_member(path, "target") : path, "the eye and the target are the same point");
-    const vec3 side = glm::cross(forward / glm::length(forward), c.up);
-    if (!(glm::length(side) > 1e-6f * std::max(glm::length(c.up), 1e-30f)))
+    if (!camera_up_is_usable(c))
       fail(j.contains("up") ? path_member(path, "up") : path,
            "'up' must not be zero or parallel to the view direction (target − eye)");
     return c;

@@ -58,10 +58,12 @@ struct Material {
   Specular specular_model = Specular::blinn_phong;
 };
 
-// 1 / (c + l·d + q·d²) for a point light at distance d; 1 without attenuation.
+// 1 / (c + l·d + q·d²) for a point light at distance d, at most kMaxAttenuation (a surface at
+// the light, d → 0 with c = 0, would otherwise be lit infinitely: settings.hpp); 1 without attenuation.
+inline constexpr float kMaxAttenuation = 1e12f;
 inline float attenuation(const PointLight& light, float d) {
   const float k = light.constant + light.linear * d + light.quadratic * d * d;
-  return k > 0 ? 1.0f / k : 1.0f;
+  return k > 0 ? std::min(1.0f / k, kMaxAttenuation) : 1.0f;
 }
 
 // One light's term, before its radiance: diffuse·lambert + specular·lobe, for unit n, l, v

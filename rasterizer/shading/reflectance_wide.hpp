@@ -49,7 +49,7 @@ inline WFloat blinn_phong_specular(const WVec3& n, const WVec3& l, const WVec3& 
 
 inline WFloat attenuation(const PointLight& light, const WFloat& d) {
   const WFloat k = light.constant + light.linear * d + light.quadratic * d * d;
-  return select(k > 0.0f, 1.0f / k, WFloat(1.0f));
+  return select(k > 0.0f, min(1.0f / k, WFloat(kMaxAttenuation)), WFloat(1.0f));
 }
 
 // reflected(): one lighting evaluation per lane in `counted`. `diffuse` is m.diffuse per lane

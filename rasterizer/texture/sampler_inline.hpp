@@ -44,9 +44,17 @@ inline float length_in_texels(const Texture& t, vec2 d) {
   return std::isnan(r) ? std::numeric_limits<float>::infinity() : float(r);
 }
 
+// λ + bias clamped to [min_lod, max_lod]: std::clamp's result wherever min_lod <= max_lod and
+// nothing is NaN. Defined for every SamplerState a shader may hold (settings.hpp): a NaN λ or
+// lod_bias gives the coarsest level (as a NaN footprint does), a NaN bound is no bound, and
+// min_lod > max_lod gives max_lod (D3D's order, min(max(λ, min_lod), max_lod)).
 inline float clamp_lod(float lambda, const SamplerState& s) {
   if (std::isnan(lambda)) lambda = std::numeric_limits<float>::infinity();
-  return std::clamp(lambda + s.lod_bias, s.min_lod, s.max_lod);
+  float l = lambda + s.lod_bias;
+  if (std::isnan(l)) l = std::numeric_limits<float>::infinity();
+  if (l < s.min_lod) l = s.min_lod;
+  if (l > s.max_lod) l = s.max_lod;
+  return l;
 }
 
 inline vec4 filter_level(const MipLevel& level, vec2 uv, const SamplerState& s, Filter filter) {
