@@ -220,10 +220,16 @@ float extreme(std::mt19937& rng, bool wild) {
 std::vector<Vertex> extreme_triangle(std::mt19937& rng, bool wild) {
   std::vector<Vertex> v;
   for (int k = 0; k < 3; ++k) {
-    vec4 p(extreme(rng, wild), extreme(rng, wild), extreme(rng, wild), extreme(rng, wild));
+    // One call at a time: the order a function's arguments are evaluated in is unspecified (GCC
+    // goes right to left, clang left to right), and a seed must name the same scenes under both.
+    // Right to left, the order these seeds' scenes were first drawn in (by GCC).
+    vec4 p;
+    for (int k = 3; k >= 0; --k) p[k] = extreme(rng, wild);
     if (rng() % 4 == 0) p.z = p.w * float(uniform(rng, 0, 1));  // often inside the depth range
     if (rng() % 4 == 0) p.w = std::abs(p.w);
-    v.push_back({p, vec4(float(uniform(rng, 0, 1)), float(uniform(rng, 0, 1)), float(uniform(rng, 0, 1)), 1)});
+    vec4 color(1);
+    for (int k = 2; k >= 0; --k) color[k] = float(uniform(rng, 0, 1));
+    v.push_back({p, color});
   }
   return v;
 }
