@@ -241,7 +241,7 @@ TEST(SettingsTable, DrawOptionsIntegersDrawOrAreRefusedByName) {
       {"threads", [](auto& o, int n) { o.threads = n; }, [](int n) { return n >= 0 && n <= glass::kMaxThreads; }, true},
       {"tile_size", [](auto& o, int n) { o.tile_size = n, o.threads = 2; }, [](int n) { return n >= 4 && n <= 16384; }, true},
       {"subpixel_bits", [](auto& o, int n) { o.subpixel_bits = n; }, [](int n) { return n >= 0 && n <= 8; }, false},
-      {"viewport", [](auto& o, int n) { o.viewport = glass::Rect{n, 0, n + 40, 30}; },
+      {"viewport", [](auto& o, int n) { o.viewport = glass::Rect{n, 0, n > std::numeric_limits<int>::max() - 40 ? std::numeric_limits<int>::max() : n + 40, 30}; },
        [](int n) { return n >= -glass::kMaxViewportSize && n <= glass::kMaxViewportSize; }, false},
       {"viewport", [](auto& o, int n) { o.viewport = glass::Rect{0, 0, 40, n}; },
        [](int n) { return n >= 1 && n <= glass::kMaxViewportSize; }, false},
