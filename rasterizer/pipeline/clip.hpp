@@ -207,7 +207,6 @@ ClipVertex<N> intersect_edge_exact(const ClipVertex<N>& in, const ClipVertex<N>&
   return v;
 }
 
-// Does the edge a–b need the exact cut at `plane` (see above)? Plane 0 is w >= kMinW, 1 the near one.
 inline constexpr double kFarBeyondGuardBand = 256;
 
 // Is p in front of the eye and more than kFarBeyondGuardBand times the guard band out?
@@ -216,6 +215,8 @@ inline bool far_beyond_guard_band(const ClipPlanes& planes, const vec4& p) {
   return p.w > 0 && (std::abs(double(p.x)) > reach * planes.guard_x || std::abs(double(p.y)) > reach * planes.guard_y);
 }
 
+// Does the edge a–b need the exact cut at plane `plane_index` by the ratio rule (see above)?
+// Planes 0 and 1 are w >= kMinW and the near one, 2 the far one, 3 to 6 the guard band.
 inline bool needs_exact_cut(int plane_index, const vec4& a, const vec4& b) {
   float largest = 0;
   for (int k = 0; k < 4; ++k) largest = std::max({largest, std::abs(a[k]), std::abs(b[k])});
