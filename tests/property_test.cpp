@@ -291,6 +291,32 @@ TEST(Property, EveryRandomTriangleCoversNoPixelTwice) {
   EXPECT_GT(drawn, std::uint64_t(kScenes) / 10) << "some of the scenes do draw";
 }
 
+// (5b) A needle from the centre of the viewport to the guard band, found by running (5) with
+// more seeds: its clipped polygon's five vertices lie within 0.01 pixel of one line, and snapped
+// to the subpixel grid it crosses itself, so it is star-shaped from none of them: every fan
+// held a triangle of the opposite winding, and pixel 2,1 was covered twice, once front-facing and
+// once back-facing, where the polygon's winding number is 0. Drawn through its winding number
+// (setup.hpp, FanWinding) it covers no pixel: it is thinner than their spacing.
+TEST(Property, ANeedleThatSnapsToASelfCrossingPolygonCoversEachPixelByItsWinding) {
+  constexpr int kSize = 32;
+  const std::vector<Vertex> v{{vec4(-9.9999461e-41f, -1e-30f, -0.119076781f, -1.3411001f), vec4(1)},
+                              {vec4(-1.20080733f, 1.28978562f, 0.455589831f, 0.610547543f), vec4(1)},
+                              {vec4(-1.93249083f, 1.00000002e+30f, -1.80399334f, 3.40282347e+38f), vec4(1)}};
+  for (const int threads : {1, 2}) {
+    for (const glass::Rasterizer rasterizer : {glass::Rasterizer::halfspace, glass::Rasterizer::scanline}) {
+      SCOPED_TRACE("threads " + std::to_string(threads) + (rasterizer == glass::Rasterizer::scanline ? ", scanline" : ""));
+      std::vector<int> counts(kSize * kSize);
+      glass::RenderTarget target(kSize, kSize);
+      const glass::DrawOptions options{.depth_test = false, .threads = threads, .rasterizer = rasterizer};
+      const glass::DrawStats stats = glass::draw(target, v, {0, 1, 2}, SceneShader{counts.data(), kSize}, options);
+      EXPECT_EQ(stats.triangles_clipped, 1u);
+      EXPECT_EQ(stats.triangles_rasterized, 3u) << "a pentagon, as three triangles";
+      EXPECT_EQ(stats.fragments_generated, 0u);
+      EXPECT_EQ(*std::max_element(counts.begin(), counts.end()), 0);
+    }
+  }
+}
+
 // (6) Shared edges at every scale: a random tetrahedron whose vertices mix coordinates from every
 // scale float has (x and y as in (4); w positive, from 1e-7 to 3.4e38 or ordinary; z in [0, w], so
 // the whole solid lies in front of the eye between the near and far planes). Its four faces share

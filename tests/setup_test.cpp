@@ -281,4 +281,37 @@ TEST(Setup, FloorDivRoundsTowardsMinusInfinity) {
   EXPECT_EQ(glass::floor_div(-257, 256), -2);
 }
 
+// A bow tie a(0,0) b(10,10) c(10,0) d(0,10), in pixels, as a fan from a: (a, b, c) and (a, c, d)
+// have opposite windings and overlap in the triangle (0,0) (10,0) (5,5), where the winding
+// number is 0. FanWinding keeps each lobe's pixels by the one triangle whose sign the winding
+// has there, and the overlap's by none.
+TEST(Setup, FanWindingCoversABowTieByItsWindingNumber) {
+  const auto p = [](int x, int y) { return std::array<std::int64_t, 2>{x * kScale, y * kScale}; };
+  glass::FanWinding winding;
+  winding.add(p(0, 0), p(10, 10), p(10, 0));
+  winding.add(p(0, 0), p(10, 0), p(0, 10));
+  ASSERT_EQ(winding.count, 2);
+  EXPECT_EQ(winding.sign[0], -winding.sign[1]);
+  int kept[2] = {0, 0}, overlap = 0;
+  for (int y = 0; y < 10; ++y)
+    for (int x = 0; x < 10; ++x) {
+      const bool in_overlap = y < x && x + y < 9, in_first = y < x && x + y >= 10, in_second = y > x && x + y < 9;
+      for (int fan = 0; fan < 2; ++fan) {
+        const bool keeps = winding.keeps(fan, x, y);
+        kept[fan] += keeps;
+        if (in_overlap || (fan == 0 && in_second) || (fan == 1 && in_first)) {
+          EXPECT_FALSE(keeps) << x << "," << y;
+        }
+        if ((fan == 0 && in_first) || (fan == 1 && in_second)) {
+          EXPECT_TRUE(keeps) << x << "," << y;
+        }
+      }
+      EXPECT_LE(int(winding.keeps(0, x, y)) + int(winding.keeps(1, x, y)), 1) << x << "," << y;
+      overlap += in_overlap;
+    }
+  EXPECT_GT(overlap, 10);
+  EXPECT_GT(kept[0], 10);
+  EXPECT_GT(kept[1], 10);
+}
+
 }  // namespace

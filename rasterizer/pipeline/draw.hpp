@@ -1,6 +1,7 @@
 // draw<Shader>(): the whole pipeline, one stage a call, in the order of DESIGN.md's diagram.
 #pragma once
 
+#include <algorithm>
 #include <bit>
 #include <optional>
 #include <span>
@@ -113,12 +114,18 @@ GLASS_INLINE_FRAGMENT inline void process_fragment(RenderTarget& target, const S
 // vertices snap to the subpixel grid, and where three of them are nearly in line (a vertex
 // 1e-7 from the near plane, beside the cut points on that plane) the middle one can snap
 // past the line: the fan from vertex 0 then holds a triangle of the opposite winding, a sliver
-// that covers a pixel centre a second time (tests/property_test.cpp found one in 100,000). A
-// polygon with one such reflex vertex is still star-shaped from it, so the fan starts at the
-// first vertex from which every fan triangle keeps the polygon's winding (or is degenerate):
-// vertex 0 for every polygon that stays convex when snapped, so those keep their bits.
+// that covers a pixel centre a second time (tests/property_test.cpp found one in 100,000).
+// - A polygon with one such reflex vertex is still star-shaped from it, so the fan starts at the
+//   first vertex from which every fan triangle keeps the polygon's winding (or is degenerate):
+//   vertex 0 for every polygon that stays convex when snapped, so those keep their bits.
+// - A polygon star-shaped from none of its vertices has snapped to one that crosses itself (a
+//   needle from the centre of the viewport to the guard band, its five vertices within 0.01
+//   pixel of one line). Its fan from vertex 0 is drawn, with `winding` filled in: each pixel is
+//   then covered by its winding number (setup.hpp, FanWinding), once or not at all. Another
+//   fan, the convex hull or ears would each move the polygon's edges off the edges its
+//   neighbours share (tests/property_test.cpp's tetrahedra showed cracks); this fan does not.
 template <int N>
-int fan_apex(const ClipPolygon<N>& polygon, const Rect& viewport, int subpixel_bits) {
+int fan_apex(const ClipPolygon<N>& polygon, const Rect& viewport, int subpixel_bits, FanWinding& winding) {
   const int n = polygon.count;
   std::array<std::array<std::int64_t, 2>, kMaxClipVertices> w;
   for (int i = 0; i < n; ++i) w[std::size_t(i)] = snap_to_window(polygon.vertices[std::size_t(i)].position, viewport, subpixel_bits);
@@ -138,11 +145,13 @@ int fan_apex(const ClipPolygon<N>& polygon, const Rect& viewport, int subpixel_b
     }
     if (same_winding) return apex;
   }
-  return 0;  // not star-shaped from any vertex (never seen): the fan from vertex 0, as before
+  for (int k = 1; k + 1 < n; ++k) winding.add(w[0], w[std::size_t(k)], w[std::size_t(k + 1)]);
+  return 0;
 }
 
-// Primitive assembly, clipping and setup of input triangle i: calls emit(t, fan, clipped)
-// for each triangle of the clipped polygon's fan that setup keeps.
+// Primitive assembly, clipping and setup of input triangle i: calls emit(t, fan, clipped, winding)
+// for each triangle of the clipped polygon's fan that setup keeps (winding: null, or the
+// polygon's FanWinding, which the fan's pixels go through).
 template <class V, class Emit>
 void set_up_primitive(const std::vector<VertexOut<V>>& shaded, std::span<const std::uint32_t> indices, std::size_t i,
                       const ClipPlanes& planes, const Rect& viewport, Cull cull, int subpixel_bits, DrawStats& stats,
@@ -162,7 +171,8 @@ void set_up_primitive(const std::vector<VertexOut<V>>& shaded, std::span<const s
     return;
   }
   if (clipped == ClipResult::clipped) ++stats.triangles_clipped;
-  const int n = polygon.count, apex = n > 3 ? fan_apex(polygon, viewport, subpixel_bits) : 0;
+  FanWinding winding;  // filled in only for a polygon that snapped to one crossing itself
+  const int n = polygon.count, apex = n > 3 ? fan_apex(polygon, viewport, subpixel_bits, winding) : 0;
   for (int k = 1; k + 1 < n; ++k) {  // the clipped polygon as a fan
     Triangle<N> t;                   // setup
     const SetupResult setup = setup_triangle(polygon.vertices[std::size_t(apex)], polygon.vertices[std::size_t((apex + k) % n)],
@@ -172,7 +182,7 @@ void set_up_primitive(const std::vector<VertexOut<V>>& shaded, std::span<const s
     if (setup == SetupResult::zero_area) ++stats.triangles_zero_area;
     if (setup != SetupResult::ok) continue;
     ++stats.triangles_rasterized;
-    emit(t, k - 1, clipped == ClipResult::clipped);
+    emit(t, k - 1, clipped == ClipResult::clipped, winding.count > 0 ? &winding : nullptr);
   }
 }
 
@@ -192,7 +202,7 @@ void rasterize_and_shade(RenderTarget& target, const Shader& shader, const SetUp
                          const Rect& rect, const DrawOptions& options, bool depth_test,
                          const std::vector<VertexOut<V>>& shaded, std::span<const std::uint32_t> indices,
                          DrawStats& stats) {
-  rasterize(s.triangle, rect, options.rasterizer, [&](int x, int y, const EdgeValues& e) GLASS_INLINE_FRAGMENT {
+  const auto fragment = [&](int x, int y, const EdgeValues& e) GLASS_INLINE_FRAGMENT {
     FragmentTrace* trace = nullptr;
     if (options.trace && x == options.trace->pixel.x && y == options.trace->pixel.y) [[unlikely]] {
       auto corners = assemble_triangle(shaded, indices, s.primitive);
@@ -200,7 +210,14 @@ void rasterize_and_shade(RenderTarget& target, const Shader& shader, const SetUp
       trace = &begin_fragment_trace(*options.trace, options.label, s.primitive, s.fan, s.clipped, corners, s.triangle);
     }
     process_fragment(target, shader, s.triangle, x, y, e, options, depth_test, s.primitive, stats, trace);
-  });
+  };
+  if (s.winding) [[unlikely]] {  // a polygon that snapped to one crossing itself: its winding's pixels
+    rasterize(s.triangle, rect, options.rasterizer, [&](int x, int y, const EdgeValues& e) {
+      if (s.winding->keeps(s.fan, x, y)) fragment(x, y, e);
+    });
+    return;
+  }
+  rasterize(s.triangle, rect, options.rasterizer, fragment);
 }
 
 // A block with fewer covered pixels than this goes through the scalar path pixel by pixel:
@@ -284,13 +301,13 @@ DrawStats draw(RenderTarget& target, std::span<const Vertex> vertices, std::span
   const bool wide = takes_wide_path<Shader>(options, threads);
   const auto shade = [&](const SetUpTriangle<N>& t, const Rect& rect, DrawStats& s) {  // rasterize, shade, write
     if constexpr (has_wide_fragment<Shader>)
-      if (wide) return rasterize_and_shade_wide(target, shader, t, rect, options, depth_test, s);
+      if (wide && !t.winding) return rasterize_and_shade_wide(target, shader, t, rect, options, depth_test, s);
     rasterize_and_shade(target, shader, t, rect, options, depth_test, shaded, indices, s);
   };
   if (threads == 1) {  // the single-threaded mode: one triangle after the other, through every stage
     for (std::size_t i = 0; i < triangle_count; ++i)
-      set_up(i, stats, [&](const Triangle<N>& t, int fan, bool clipped) {
-        shade(SetUpTriangle<N>{t, std::uint32_t(i), fan, clipped}, pixels, stats);
+      set_up(i, stats, [&](const Triangle<N>& t, int fan, bool clipped, const FanWinding* winding) {
+        shade(SetUpTriangle<N>{t, std::uint32_t(i), fan, clipped, winding}, pixels, stats);
       });
   } else {  // tiles.hpp: set up and bin in parallel, then the tiles in parallel
     stats += draw_tiled<N>(triangle_count, grid, threads, set_up, shade);

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <string>
 #include <type_traits>
+#include <utility>
 
 #include "../error.hpp"
 #include "clip.hpp"
@@ -104,6 +105,45 @@ inline EdgeEquation make_edge(const std::array<std::int64_t, 2>& from, const std
   EdgeEquation e{-dy, dx, dy * from[0] - dx * from[1], is_top_left(dx, dy) ? 0 : 1};
   return e;
 }
+
+// The pixels of a clipped polygon that snapped to one that crosses itself (draw.hpp,
+// polygon_fan): its fan from vertex 0, each triangle counted +1 or -1 by its winding. A pixel
+// is covered where the sum, the polygon's winding number at the pixel centre, is not zero, by
+// the first fan triangle of the sum's sign that covers it: so once, though the fan's triangles
+// overlap. The sum across a shared edge is the same as before, since the fan is unchanged.
+struct FanWinding {
+  static constexpr int kMaxTriangles = kMaxClipVertices - 2;
+  std::array<std::array<EdgeEquation, 3>, kMaxTriangles> edges{};
+  std::array<int, kMaxTriangles> sign{};  // +1 or -1 as the triangle's area; 0 for no area
+  int count = 0;
+
+  // Whether fan triangle `fan` is the one that covers pixel (x, y).
+  bool keeps(int fan, int x, int y) const {
+    const std::int64_t cx = std::int64_t(x) * kSubpixelScale + kSubpixelScale / 2;
+    const std::int64_t cy = std::int64_t(y) * kSubpixelScale + kSubpixelScale / 2;
+    int winding = 0, first[2] = {-1, -1};  // the first covering triangle of sign -1, +1
+    for (int j = 0; j < count; ++j) {
+      const auto& e = edges[std::size_t(j)];
+      if (sign[std::size_t(j)] == 0 || e[0].at(cx, cy) < e[0].min_inside || e[1].at(cx, cy) < e[1].min_inside ||
+          e[2].at(cx, cy) < e[2].min_inside)
+        continue;
+      winding += sign[std::size_t(j)];
+      int& f = first[sign[std::size_t(j)] > 0];
+      if (f < 0) f = j;
+    }
+    return winding != 0 && fan == first[winding > 0];
+  }
+
+  // Adds the triangle (a, b, c) of the fan, with its edges as setup_triangle makes them.
+  void add(std::array<std::int64_t, 2> a, std::array<std::int64_t, 2> b, std::array<std::int64_t, 2> c) {
+    const std::int64_t area2 = (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]);
+    if (area2 < 0) std::swap(b, c);
+    const std::array<std::array<std::int64_t, 2>, 3> v{a, b, c};
+    auto& e = edges[std::size_t(count)];
+    for (int i = 0; i < 3; ++i) e[std::size_t(i)] = make_edge(v[std::size_t((i + 1) % 3)], v[std::size_t((i + 2) % 3)]);
+    sign[std::size_t(count++)] = area2 > 0 ? 1 : area2 < 0 ? -1 : 0;
+  }
+};
 
 // The clip-space point p (w >= kMinW, inside the guard band) in window coordinates, snapped to
 // 1/2^subpixel_bits pixel, in 1/256 pixel units. The divide and the viewport transform in

@@ -22,6 +22,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <string>
 #include <type_traits>
@@ -89,6 +90,7 @@ struct SetUpTriangle {
   std::uint32_t primitive = 0;  // its index in the draw's index list
   int fan = 0;                  // which triangle of the clipped polygon's fan
   bool clipped = false;
+  const FanWinding* winding = nullptr;  // a polygon that snapped to one crossing itself: its pixels
 };
 
 // The screen tiles: `pixels` (the pixels a draw may write) cut into squares of `size`,
@@ -154,6 +156,7 @@ template <int N>
 struct TileBins {
   struct Chunk {
     std::vector<SetUpTriangle<N>> triangles;
+    std::deque<FanWinding> windings;  // what the triangles' `winding` point to (a deque: never moved)
     std::vector<std::vector<std::uint32_t>> bins;  // per tile: indices into `triangles`, in order
     DrawStats stats;
   };
@@ -186,15 +189,19 @@ DrawStats draw_tiled(std::size_t triangle_count, const TileGrid& grid, int threa
     parallel_for(used_chunks, threads, [&](std::size_t c) {  // assemble, clip, set up, bin
       auto& chunk = chunks[c];
       chunk.triangles.clear();
+      chunk.windings.clear();
       for (std::size_t tile = 0; tile < grid.count(); ++tile) chunk.bins[tile].clear();
       const std::size_t begin = batch + c * kChunkTriangles, end = std::min(batch_end, begin + kChunkTriangles);
       DrawStats stats;  // counted here and added once: neighbouring chunks' stats share cache lines
-      for (std::size_t i = begin; i < end; ++i)
-        set_up(i, stats, [&](const Triangle<N>& t, int fan, bool clipped) {
+      for (std::size_t i = begin; i < end; ++i) {
+        const FanWinding* copy = nullptr;  // triangle i's, kept in the chunk
+        set_up(i, stats, [&](const Triangle<N>& t, int fan, bool clipped, const FanWinding* winding) {
           const auto index = std::uint32_t(chunk.triangles.size());
-          chunk.triangles.push_back({t, std::uint32_t(i), fan, clipped});
+          if (winding && !copy) copy = &chunk.windings.emplace_back(*winding);
+          chunk.triangles.push_back({t, std::uint32_t(i), fan, clipped, winding ? copy : nullptr});
           grid.for_each_overlapped(t.bounds, [&](std::size_t tile) { chunk.bins[tile].push_back(index); });
         });
+      }
       chunk.stats += stats;
     });
     parallel_for(grid.count(), threads, [&](std::size_t tile) {  // rasterize and shade, tile by tile
