@@ -8,6 +8,7 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cstring>
 #include <filesystem>
@@ -56,15 +57,24 @@ struct Outcome {
   std::string out, err;
 };
 
-// Runs the glass command with `args`; `tag` names its captured stdout and stderr files.
-// stdout and stderr go to files (not pipes), so a long output cannot block the child.
-Outcome run_glass(const std::vector<std::string>& args, const std::string& tag, const fs::path& cwd = {}) {
+// Runs `program` with `args`; `tag` names its captured stdout and stderr files. `unset`: names
+// removed from the environment. stdout and stderr go to files (not pipes), so a long output
+// cannot block the child.
+Outcome run_program(const std::string& program, const std::vector<std::string>& args, const std::string& tag,
+                    const fs::path& cwd = {}, const std::vector<std::string>& unset = {}) {
   const fs::path out = fresh(tag + ".stdout"), err = fresh(tag + ".stderr");
-  std::vector<std::string> argv_s{GLASS_CLI};
+  std::vector<std::string> argv_s{program};
   argv_s.insert(argv_s.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (std::string& a : argv_s) argv.push_back(a.data());
   argv.push_back(nullptr);
+  std::vector<char*> env;
+  for (char** e = environ; *e; ++e) {
+    bool keep = true;
+    for (const std::string& name : unset) keep = keep && std::string(*e).rfind(name + "=", 0) != 0;
+    if (keep) env.push_back(*e);
+  }
+  env.push_back(nullptr);
 
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
@@ -73,7 +83,7 @@ Outcome run_glass(const std::vector<std::string>& args, const std::string& tag, 
   posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   if (!cwd.empty()) posix_spawn_file_actions_addchdir_np(&actions, cwd.c_str());
   pid_t pid = 0;
-  const int spawned = posix_spawn(&pid, GLASS_CLI, &actions, nullptr, argv.data(), environ);
+  const int spawned = posix_spawnp(&pid, program.c_str(), &actions, nullptr, argv.data(), env.data());
   posix_spawn_file_actions_destroy(&actions);
   Outcome run;
   if (spawned != 0) {
@@ -86,6 +96,10 @@ Outcome run_glass(const std::vector<std::string>& args, const std::string& tag, 
   run.out = read_text(out);
   run.err = read_text(err);
   return run;
+}
+
+Outcome run_glass(const std::vector<std::string>& args, const std::string& tag, const fs::path& cwd = {}) {
+  return run_program(GLASS_CLI, args, tag, cwd);
 }
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
@@ -190,8 +204,10 @@ TEST(GlassCli, ViewsListsEveryViewOneALine) {
     words >> word;
     first_words.push_back(word);
   }
-  ASSERT_EQ(first_words.size(), 11u) << r.out;
-  for (int v = 0; v < 11; ++v) EXPECT_EQ(first_words[std::size_t(v)], glass::view_name(glass::View(v))) << r.out;
+  // All 12, quads (the last) included: the list stopped at wireframe until glass view cycled them.
+  constexpr int kViews = int(glass::View::quads) + 1;
+  ASSERT_EQ(first_words.size(), std::size_t(kViews)) << r.out;
+  for (int v = 0; v < kViews; ++v) EXPECT_EQ(first_words[std::size_t(v)], glass::view_name(glass::View(v))) << r.out;
   // Every name it lists is one --view accepts.
   for (const std::string& name : first_words) EXPECT_NO_THROW(glass::parse_view(name)) << name;
 }
@@ -302,6 +318,98 @@ TEST(GlassCliRender, NoCommandRendersTheShowcaseIntoOut) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(fs::exists(cwd / "out" / "showcase.png")) << r.out;
 }
+
+// --- glass view (tools/glass/view.hpp): the window, under Xvfb, driven by a script. ------------
+
+#ifdef GLASS_CLI_HAS_VIEW
+bool have_xvfb() { return run_program("sh", {"-c", "command -v xvfb-run"}, "which_xvfb").code == 0; }
+
+std::vector<std::string> words_of(const std::string& line) {
+  std::istringstream in(line);
+  std::vector<std::string> words;
+  for (std::string w; in >> w;) words.push_back(w);
+  return words;
+}
+
+// The arguments of the `glass render` command the viewer printed for screenshot `name`
+// ("wrote NAME: glass render ..."), from "render" on.
+std::vector<std::string> printed_command(const std::string& out, const std::string& name) {
+  const std::string marker = "wrote " + name + ": glass render";
+  const std::size_t at = out.find(marker);
+  if (at == std::string::npos) return {};
+  const std::size_t begin = at + marker.size() - std::string("render").size();
+  return words_of(out.substr(begin, out.find('\n', begin) - begin));
+}
+
+// The bytes of an 8-bit PNG, as loaded raw (ColorRole::data: each value v / 255).
+std::vector<glass::vec4> png_values(const fs::path& path) { return glass::load_image(path, glass::ColorRole::data).pixels; }
+#endif
+
+TEST(GlassView, WithoutADisplayExitsOneAndSaysWhy) {
+  const Outcome r = run_program(GLASS_CLI, {"view", minimal_scene()}, "view_no_display", {},
+                                {"DISPLAY", "WAYLAND_DISPLAY", "SDL_VIDEODRIVER"});
+  EXPECT_EQ(r.code, 1) << r.err;
+#ifdef GLASS_CLI_HAS_VIEW
+  EXPECT_TRUE(contains(r.err, "glass view needs a display")) << r.err;
+  EXPECT_TRUE(contains(r.err, "xvfb-run")) << r.err;
+#else
+  EXPECT_TRUE(contains(r.err, "built without SDL2")) << r.err;
+#endif
+}
+
+#ifdef GLASS_CLI_HAS_VIEW
+TEST(GlassView, ABadScriptLineIsNamedByFileAndLine) {
+  const fs::path script = fresh("view_bad_script.txt");
+  std::ofstream(script) << "drag 10 0\n# a comment\norbit 3\n";
+  const Outcome r = run_program(GLASS_CLI, {"view", minimal_scene(), "--script", script.string()}, "view_bad_script", {},
+                                {"DISPLAY", "WAYLAND_DISPLAY", "SDL_VIDEODRIVER"});
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_TRUE(contains(r.err, script.string() + ":3: unknown command 'orbit'")) << r.err;
+}
+
+// The window under Xvfb, driven by a script through SDL's event queue as a hand would drive it:
+// a screenshot at the scene's own camera equals `glass render` of the scene; after an orbit, a
+// zoom and the keys for shading, filter, samples and view, each key says what it did, the
+// screenshot equals the `glass render` command the viewer printed, bit for bit, and the window's
+// own pixels, read back from it, are that screenshot's bytes.
+TEST(GlassView, ScriptedWindowMatchesGlassRenderBitForBit) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (Debian's xvfb; scripts/setup.sh installs it)";
+  const fs::path dir = out_dir() / "view";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "script.txt") << "screenshot home.png\n"
+                                       "drag 40 -15\nwheel 2\n"
+                                       "key m\nkey m\nkey f\nkey n\nkey v\nkey v\n"
+                                       "screenshot moved.png\ngrab window.png\nquit\n";
+  const Outcome r = run_program("xvfb-run", {"-a", GLASS_CLI, "view", minimal_scene(), "--size", "160x90", "--script", "script.txt"},
+                                "view_script", dir);
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  for (const char* said : {"shading: unlit\n", "shading: flat\n", "filter: nearest\n", "samples at rest: ", "view: depth\n",
+                           "view: normals\n"})
+    EXPECT_TRUE(contains(r.out, said)) << said << "\n" << r.out;
+
+  // At home: the scene's own camera, so plain `glass render` gives the same file.
+  const Outcome home = run_glass({"render", "-q", minimal_scene(), "-o", (dir / "home_render.png").string(), "--size", "160x90"},
+                                 "view_home_render");
+  ASSERT_EQ(home.code, 0) << home.err;
+  EXPECT_EQ(png_values(dir / "home.png"), png_values(dir / "home_render.png"));
+
+  const std::vector<std::string> command = printed_command(r.out, "moved.png");
+  ASSERT_GT(command.size(), 1u) << r.out;
+  for (const char* option : {"--eye", "--target", "--shading", "--filter", "--samples", "--view"})
+    EXPECT_NE(std::find(command.begin(), command.end(), option), command.end()) << option << " in " << r.out;
+  std::vector<std::string> args = command;  // "render", the scene, the options
+  const auto output = std::find(args.begin(), args.end(), "-o");
+  ASSERT_TRUE(output != args.end() && output + 1 != args.end()) << r.out;
+  output[1] = "moved_render.png";  // beside the viewer's, not over it
+  const Outcome again = run_glass(args, "view_moved_render", dir);
+  ASSERT_EQ(again.code, 0) << again.err;
+  const std::vector<glass::vec4> moved = png_values(dir / "moved.png");
+  EXPECT_EQ(moved, png_values(dir / "moved_render.png")) << "the printed command gives the screenshot's bits";
+  EXPECT_NE(moved, png_values(dir / "home.png")) << "the camera and the view moved";
+  EXPECT_EQ(png_values(dir / "window.png"), moved) << "the window shows the screenshot's bytes";
+}
+#endif
 
 }  // namespace
 

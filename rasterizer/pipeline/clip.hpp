@@ -28,6 +28,11 @@ struct ClipVertex {
 };
 
 inline constexpr int kClipPlaneCount = 7;
+// The planes by index, in the order make_clip_planes lists them and the clipper cuts at them.
+inline constexpr int kPlaneMinW = 0;       // w >= kMinW
+inline constexpr int kPlaneNear = 1;       // z >= 0
+inline constexpr int kPlaneFar = 2;        // z <= w
+inline constexpr int kFirstGuardPlane = 3;  // 3 to 6: x >= -g_x w, x <= g_x w, y >= -g_y w, y <= g_y w
 inline constexpr int kMaxClipVertices = 3 + kClipPlaneCount;  // each plane adds at most one vertex
 inline constexpr float kMinW = 1e-20f;
 
@@ -46,10 +51,10 @@ struct ClipPlanes {
 
 inline ClipPlanes make_clip_planes(float guard_x, float guard_y) {
   return {guard_x, guard_y, {{
-      {{0, 0, 0, 1}, -kMinW},
-      {{0, 0, 1, 0}},         // near: z >= 0
-      {{0, 0, -1, 1}},        // far: z <= w
-      {{1, 0, 0, guard_x}},   // x >= -g_x w
+      {{0, 0, 0, 1}, -kMinW},  // kPlaneMinW: w >= kMinW
+      {{0, 0, 1, 0}},         // kPlaneNear: z >= 0
+      {{0, 0, -1, 1}},        // kPlaneFar: z <= w
+      {{1, 0, 0, guard_x}},   // kFirstGuardPlane: x >= -g_x w
       {{-1, 0, 0, guard_x}},  // x <=  g_x w
       {{0, 1, 0, guard_y}},   // y >= -g_y w
       {{0, -1, 0, guard_y}},  // y <=  g_y w
@@ -216,11 +221,10 @@ inline bool far_beyond_guard_band(const ClipPlanes& planes, const vec4& p) {
 }
 
 // Does the edge a–b need the exact cut at plane `plane_index` by the ratio rule (see above)?
-// Planes 0 and 1 are w >= kMinW and the near one, 2 the far one, 3 to 6 the guard band.
 inline bool needs_exact_cut(int plane_index, const vec4& a, const vec4& b) {
   float largest = 0;
   for (int k = 0; k < 4; ++k) largest = std::max({largest, std::abs(a[k]), std::abs(b[k])});
-  const float scale = plane_index <= 1 ? std::max(std::abs(a.w), std::abs(b.w)) : std::min(std::abs(a.w), std::abs(b.w));
+  const float scale = plane_index <= kPlaneNear ? std::max(std::abs(a.w), std::abs(b.w)) : std::min(std::abs(a.w), std::abs(b.w));
   return !(largest <= kExactCutRatio * scale);
 }
 
@@ -231,7 +235,7 @@ template <int N>
 ClipVertex<N> cut_edge(const ClipPlanes& planes, int plane_index, const ClipVertex<N>& in, const ClipVertex<N>& out,
                        float d_in, float d_out, bool exact_edge) {
   const ClipPlane& plane = planes[plane_index];
-  if ((exact_edge && plane_index >= 3) || needs_exact_cut(plane_index, in.position, out.position) ||
+  if ((exact_edge && plane_index >= kFirstGuardPlane) || needs_exact_cut(plane_index, in.position, out.position) ||
       !(d_in >= 0 && d_out < 0))
     return intersect_edge_exact(in, out, plane);
   ClipVertex<N> v = intersect_edge(in, out, d_in, d_out);

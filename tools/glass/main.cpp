@@ -5,7 +5,9 @@
 //   glass render scene.json -o a.png --size 800x600 --samples 4 --view normals
 //   glass render scene.json --stats          what the pipeline did, the shader variants, the time
 //   glass render scene.json --trace-pixel 320,240 --trace-json trace.json
+//   glass render scene.json --eye 0,1,3 --target 0,0,0   another camera position (as glass view prints)
 //   glass views                              the debug views, one a line
+//   glass view scene.json                    a window onto it (view.hpp): orbit, views, screenshots
 //
 // Exit codes: 0 done; 1 the scene or the render failed (a glass::Error, printed as
 // "glass: <what>" on stderr); 2 the command line is wrong (the message names the value).
@@ -16,6 +18,8 @@
 
 #include <array>
 #include <cctype>
+#include <cmath>
+#include <cstdlib>
 #include <charconv>
 #include <cstdio>
 #include <filesystem>
@@ -31,7 +35,9 @@
 #include <scene/scene_file.hpp>
 #include <texture/image.hpp>
 
+#include "overrides.hpp"
 #include "progress.hpp"
+#include "view.hpp"
 
 #ifndef GLASS_VERSION
 #define GLASS_VERSION "unknown"
@@ -106,6 +112,47 @@ CLI::Validator pixel_check() {
       "");
 }
 
+// "X,Y,Z": three finite floats (strtof: a shortest round-trip decimal gives the float back exactly).
+std::optional<glass::vec3> parse_triple(const std::string& s) {
+  glass::vec3 v;
+  const char* at = s.c_str();
+  for (int k = 0; k < 3; ++k) {
+    char* end = nullptr;
+    v[k] = std::strtof(at, &end);
+    if (end == at || !std::isfinite(v[k]) || *end != (k < 2 ? ',' : '\0')) return std::nullopt;
+    at = end + 1;
+  }
+  return v;
+}
+
+CLI::Validator triple_check() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        if (!parse_triple(s)) return in_quotes(s) + " is not X,Y,Z (three finite numbers, e.g. 0,1.5,3)";
+        return {};
+      },
+      "");
+}
+
+CLI::Validator shading_check() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        if (!parse_shading(s)) return in_quotes(s) + " is not a shading model (unlit, flat, gouraud, phong, normal_mapped)";
+        return {};
+      },
+      "");
+}
+
+CLI::Validator filter_check() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        for (const std::string_view f : kFilters)
+          if (s == f) return {};
+        return in_quotes(s) + " is not a filter (nearest, bilinear, trilinear, anisotropic)";
+      },
+      "");
+}
+
 CLI::Validator view_check() {
   return CLI::Validator(
       [](std::string& s) -> std::string {
@@ -134,7 +181,7 @@ CLI::Validator image_path_check() {
 
 struct RenderArgs {
   std::string scene;  // empty: the showcase
-  std::string output, size, samples, threads, view, trace_pixel, trace_json;
+  std::string output, size, samples, threads, view, trace_pixel, trace_json, eye, target, shading, filter;
   bool stats = false, quiet = false;
 };
 
@@ -193,7 +240,11 @@ void print_stats(const glass::Scene& scene, const glass::RenderResult& r, int sa
 }
 
 int run_render(const RenderArgs& args) {
-  const glass::Scene scene = args.scene.empty() ? glass::showcase_scene() : glass::load_scene(args.scene);
+  glass::Scene scene = args.scene.empty() ? glass::showcase_scene() : glass::load_scene(args.scene);
+  if (!args.eye.empty()) scene.camera.eye = *parse_triple(args.eye);
+  if (!args.target.empty()) scene.camera.target = *parse_triple(args.target);
+  if (!args.shading.empty()) override_shading(scene, glass::Scene(scene), *parse_shading(args.shading));
+  if (!args.filter.empty()) override_filter(scene, args.filter);
   const std::string stem = args.scene.empty() ? "showcase" : fs::path(args.scene).stem().string();
 
   glass::RenderOptions options;
@@ -287,7 +338,7 @@ int run_render(const RenderArgs& args) {
 }
 
 void list_views() {
-  for (int v = 0; v <= int(View::wireframe); ++v)
+  for (int v = 0; v <= int(View::quads); ++v)
     std::printf("  %-14s %s\n", glass::view_name(View(v)), glass::view_description(View(v)));
 }
 
@@ -331,8 +382,29 @@ int main(int argc, char** argv) {
   render->add_option("--trace-json", args.trace_json, "Also write that history as JSON to FILE")
       ->type_name("FILE")
       ->needs(trace);
+  render->add_option("--eye", args.eye, "The camera's eye, overriding the scene's (glass view prints it)")
+      ->type_name("X,Y,Z")
+      ->check(triple_check());
+  render->add_option("--target", args.target, "The point the camera looks at, overriding the scene's")
+      ->type_name("X,Y,Z")
+      ->check(triple_check());
+  render->add_option("--shading", args.shading,
+                     "Draw every object with this shading model (normal_mapped: those with a map; the rest phong)")
+      ->type_name("MODEL")
+      ->check(shading_check());
+  render->add_option("--filter", args.filter, "Every texture's filter: nearest, bilinear, trilinear, anisotropic (16x)")
+      ->type_name("NAME")
+      ->check(filter_check());
   render->add_flag("-q,--quiet", args.quiet, "No progress bar, no 'wrote' lines");
   CLI::App* views = app.add_subcommand("views", "List the debug views (for --view)");
+  ViewArgs view_args;
+  CLI::App* view = app.add_subcommand("view", "Open a window onto a scene (none: the showcase): orbit, views, screenshots");
+  view->add_option("scene", view_args.scene, "Scene file (.json)")->type_name("FILE");
+  view->add_option("--size", view_args.size, "Window size, overriding the scene's (e.g. 960x540)")
+      ->type_name("WxH")
+      ->check(size_check());
+  view->add_option("--script", view_args.script, "Drive the window from FILE (drag, wheel, key, screenshot, quit)")
+      ->type_name("FILE");
   // After the subcommands: CLI11 copies a parent's footer into subcommands added later.
   app.footer(
       "With no command, renders the built-in showcase into out/showcase.png.\n"
@@ -351,6 +423,7 @@ int main(int argc, char** argv) {
       list_views();
       return 0;
     }
+    if (view->parsed()) return run_view(view_args);
     return run_render(args);  // `glass` alone: `glass render`, the showcase
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;  // --help and --version exit 0; every usage error 2
