@@ -245,9 +245,10 @@ TEST(Clip, SharedEdgeIsCutIdenticallyInBothTriangles) {
   int naive_differs = 0;  // cut points that depend on the direction, had they been computed naively
   for (int trial = 0; trial < 2000; ++trial) {
     SCOPED_TRACE("seed " + std::to_string(seed) + ", trial " + std::to_string(trial));
-    const auto inside = [&] {
-      const float wi = w(rng);
-      return vec4(xy(rng) * wi, xy(rng) * wi, z_in(rng) * wi, wi);
+    const auto inside = [&] {  // Drawn one call at a time, last first (GCC's order), so a seed
+      // names the same scenes under GCC and clang.
+      const float wi = w(rng), z = z_in(rng) * wi, y = xy(rng) * wi, x = xy(rng) * wi;
+      return vec4(x, y, z, wi);
     };
     const float wp = w(rng);
     const ClipVertex<4> p{{xy(rng) * wp, xy(rng) * wp, z_out(rng) * wp, wp}, {1, 0, 0, 0}};

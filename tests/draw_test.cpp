@@ -59,8 +59,11 @@ TEST(Draw, ATriangleWithAVertexBehindTheEyeCoversWhatTheEyeSees) {
   std::uniform_real_distribution<float> coord(-6.0f, 6.0f);
   for (int trial = 0; trial < 20; ++trial) {
     // The ground plane y = 0; one vertex behind the eye (z > 0), two in front.
-    const vec3 a(coord(rng), 0, std::abs(coord(rng)) + 0.5f), b(coord(rng) - 6, 0, -std::abs(coord(rng)) - 1),
-        c(coord(rng) + 6, 0, -std::abs(coord(rng)) - 1);
+    // Drawn one call at a time, last first (GCC's order), so a seed names the same scenes under GCC and clang.
+    const float az = std::abs(coord(rng)) + 0.5f, ax = coord(rng);
+    const float bz = -std::abs(coord(rng)) - 1, bx = coord(rng) - 6;
+    const float cz = -std::abs(coord(rng)) - 1, cx = coord(rng) + 6;
+    const vec3 a(ax, 0, az), b(bx, 0, bz), c(cx, 0, cz);
     SCOPED_TRACE("trial " + std::to_string(trial));
     const std::vector<vec3> vertices{a, b, c};
     const std::vector<std::uint32_t> indices{0, 1, 2};

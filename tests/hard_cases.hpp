@@ -70,16 +70,23 @@ inline Scene hard_cases(unsigned seed) {
       s.vertices.push_back(v);
     }
   };
+  // Drawn one call at a time, each constructor's arguments and add's last first (GCC's order), so
+  // a seed names the same scene under GCC and clang.
   const auto random_vertex = [&](float scale) {
-    const float ww = w(rng);
-    return Vertex{vec4(xy(rng) * ww * scale, xy(rng) * ww * scale, z(rng) * ww, ww), vec3(unit(rng), unit(rng), unit(rng)),
-                  vec2(unit(rng), unit(rng))};
+    const float ww = w(rng), cz = z(rng) * ww, cy = xy(rng) * ww * scale, cx = xy(rng) * ww * scale;
+    Vertex v{vec4(cx, cy, cz, ww), vec3(0), vec2(0)};
+    for (int k = 2; k >= 0; --k) v.color[k] = unit(rng);
+    for (int k = 1; k >= 0; --k) v.uv[k] = unit(rng);
+    return v;
   };
   // The big quad at constant depth 0.5, cut by what follows.
   const Vertex q[4] = {{{-1, -1, 0.5f, 1}, {0.2f, 0.2f, 0.2f}, {0, 0}}, {{1, -1, 0.5f, 1}, {0.3f, 0.2f, 0.2f}, {1, 0}},
                        {{1, 1, 0.5f, 1}, {0.2f, 0.3f, 0.2f}, {1, 1}}, {{-1, 1, 0.5f, 1}, {0.2f, 0.2f, 0.3f}, {0, 1}}};
   add(q[0], q[1], q[2]), add(q[0], q[2], q[3]);
-  for (int i = 0; i < 400; ++i) add(random_vertex(1), random_vertex(1), random_vertex(1));
+  for (int i = 0; i < 400; ++i) {
+    const Vertex c = random_vertex(1), b = random_vertex(1), a = random_vertex(1);
+    add(a, b, c);
+  }
   for (int i = 0; i < 300; ++i) {  // intersecting pairs: the same footprint, depths crossing
     Vertex a = random_vertex(0.6f), b = random_vertex(0.6f), c = random_vertex(0.6f);
     add(a, b, c);

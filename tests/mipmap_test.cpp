@@ -33,7 +33,9 @@ MipLevel random_level(int width, int height, unsigned seed, bool dyadic = false)
   level.width = width, level.height = height;
   for (int n = 0; n < width * height; ++n) {
     const auto value = [&] { return dyadic ? float(k(rng)) / 256 : unit(rng); };
-    level.texels.push_back(vec4(value(), value(), value(), value()));
+    vec4 texel(0);  // drawn one call at a time, last first (GCC's order), so a seed names the same texels under GCC and clang
+    for (int c = 3; c >= 0; --c) texel[c] = value();
+    level.texels.push_back(texel);
   }
   return level;
 }

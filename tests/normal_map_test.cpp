@@ -58,7 +58,8 @@ TEST(DecodeNormal, DirectXFlipsGreenOnly) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<float> unit(0.0f, 1.0f);
   for (int k = 0; k < 100; ++k) {
-    const vec4 t(unit(rng), unit(rng), unit(rng), 1);
+    vec4 t(1);  // drawn one call at a time, last first (GCC's order), so a seed names the same texels under GCC and clang
+    for (int c = 2; c >= 0; --c) t[c] = unit(rng);
     const vec3 gl = glass::decode_normal(t), dx = glass::decode_normal(t, NormalMapConvention::directx);
     EXPECT_EQ(dx.x, gl.x);
     EXPECT_EQ(dx.y, -gl.y);
@@ -77,7 +78,9 @@ TEST(DecodeNormal, ShortTexelsAreRenormalised) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<float> unit(0.0f, 1.0f);
   for (int k = 0; k < 1000; ++k) {
-    const vec3 n = glass::decode_normal(vec4(unit(rng), unit(rng), unit(rng), 1));
+    vec4 t(1);
+    for (int c = 2; c >= 0; --c) t[c] = unit(rng);  // last first, as above
+    const vec3 n = glass::decode_normal(t);
     EXPECT_NEAR(glm::length(n), 1.0f, kTol);
   }
 }
@@ -113,7 +116,9 @@ TEST(EncodeNormal, RoundTripsThroughDecode) {
   std::mt19937 rng(3);
   std::normal_distribution<float> g;
   for (int k = 0; k < 1000; ++k) {
-    const vec3 n = glm::normalize(vec3(g(rng), g(rng), g(rng)));
+    vec3 r(0);
+    for (int c = 2; c >= 0; --c) r[c] = g(rng);  // last first, as above
+    const vec3 n = glm::normalize(r);
     for (auto conv : {NormalMapConvention::opengl, NormalMapConvention::directx})
       expect_near(glass::decode_normal(glass::encode_normal(n, conv), conv), n);
   }

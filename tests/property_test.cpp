@@ -55,11 +55,16 @@ std::vector<Vertex> random_scene(std::mt19937& rng, int count) {
   std::vector<Vertex> v;
   for (int t = 0; t < count; ++t) {
     const double d = uniform(rng, 2, 30), size = uniform(rng, 0.05, 1.0) * d;
-    const glm::dvec3 c(uniform(rng, -0.5, 0.5) * d, uniform(rng, -0.5, 0.5) * d, -d);
+    // One call at a time, last first (GCC's order): see extreme_triangle.
+    const double cy = uniform(rng, -0.5, 0.5) * d, cx = uniform(rng, -0.5, 0.5) * d;
+    const glm::dvec3 c(cx, cy, -d);
     for (int k = 0; k < 3; ++k) {
-      glm::dvec3 p = c + size * glm::dvec3(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1));
+      glm::dvec3 offset;
+      for (int i = 2; i >= 0; --i) offset[i] = uniform(rng, -1, 1);
+      glm::dvec3 p = c + size * offset;
       p.z = std::clamp(p.z, -40.0, -1.0);
-      const vec4 color(float(uniform(rng, 0, 1)), float(uniform(rng, 0, 1)), float(uniform(rng, 0, 1)), 1);
+      vec4 color(1);
+      for (int i = 2; i >= 0; --i) color[i] = float(uniform(rng, 0, 1));
       v.push_back({kProjection * vec4(vec3(p), 1.0f), color});
     }
   }
@@ -168,10 +173,12 @@ TEST(Property, WholePixelTranslationTranslatesTheImageExactly) {
 std::vector<Vertex> random_closed_mesh(std::mt19937& rng, int which, std::vector<std::uint32_t>& indices) {
   const glass::Mesh m = which == 0 ? glass::make_uv_sphere(24, 12) : glass::make_torus(1.0f, 0.4f, 32, 16);
   const double angle = uniform(rng, 0, 6.3);
-  const glm::vec3 axis = glm::normalize(vec3(float(uniform(rng, -1, 1)), float(uniform(rng, -1, 1)), float(uniform(rng, 0.1, 1))));
+  // One call at a time, last first (GCC's order): see extreme_triangle.
+  const float az = float(uniform(rng, 0.1, 1)), ay = float(uniform(rng, -1, 1)), ax = float(uniform(rng, -1, 1));
+  const glm::vec3 axis = glm::normalize(vec3(ax, ay, az));
   const double d = uniform(rng, 3, 7);
-  const glm::mat4 model = glm::translate(glm::mat4(1), vec3(float(uniform(rng, -0.3, 0.3) * d), float(uniform(rng, -0.3, 0.3) * d), float(-d))) *
-                          glm::rotate(glm::mat4(1), float(angle), axis);
+  const float ty = float(uniform(rng, -0.3, 0.3) * d), tx = float(uniform(rng, -0.3, 0.3) * d);
+  const glm::mat4 model = glm::translate(glm::mat4(1), vec3(tx, ty, float(-d))) * glm::rotate(glm::mat4(1), float(angle), axis);
   const glm::mat4 mvp = kProjection * model;
   std::vector<Vertex> v;
   for (const glass::MeshVertex& mv : m.vertices) {

@@ -345,7 +345,9 @@ TEST(RasterizeHalfspace, RotatedJitteredGridsTileTheirRectangle) {
   for (int grid = 0; grid < 40;) {
     const GridParams g = random_grid(rng, 70, 80, 110);
     const double turn = angle(rng);
-    const dvec2 pivot = dvec2((g.x0 + g.x1) / 2 + shift(rng), (g.y0 + g.y1) / 2 + shift(rng));
+    // Drawn one call at a time, last first (GCC's order), so a seed names the same grids under GCC and clang.
+    const double dy = shift(rng), dx = shift(rng);
+    const dvec2 pivot = dvec2((g.x0 + g.x1) / 2 + dx, (g.y0 + g.y1) / 2 + dy);
     const auto rotate = [&](dvec2 p) {
       const dvec2 d = p - pivot;
       return pivot + dvec2(std::cos(turn) * d.x - std::sin(turn) * d.y, std::sin(turn) * d.x + std::cos(turn) * d.y);
@@ -428,14 +430,17 @@ TEST(RasterizeHalfspace, BlocksEmitExactlyWhatTestingEveryPixelEmits) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> coord(-60, kSize + 60), jitter(-3, 3);
   std::uniform_int_distribution<int> edge(0, kSize);
+  const auto jitter2 = [&] {  // drawn one call at a time, last first (GCC's order), so a seed names the same
+    const double y = jitter(rng), x = jitter(rng);  // triangles under GCC and clang (braces are in order already)
+    return dvec2(x, y);
+  };
   int triangles = 0;
   std::size_t pixels = 0;
   for (int trial = 0; trial < 600; ++trial) {
     SCOPED_TRACE("seed " + std::to_string(seed) + ", trial " + std::to_string(trial));
     const dvec2 a = snap({coord(rng), coord(rng)});
-    const dvec2 b = trial % 3 == 0 ? snap(a + dvec2(jitter(rng), jitter(rng))) : snap({coord(rng), coord(rng)});
-    const dvec2 c = trial % 5 == 0 ? snap(b + (b - a) * 0.5 + dvec2(jitter(rng), jitter(rng)) * 0.01)
-                                   : snap({coord(rng), coord(rng)});
+    const dvec2 b = trial % 3 == 0 ? snap(a + jitter2()) : snap({coord(rng), coord(rng)});
+    const dvec2 c = trial % 5 == 0 ? snap(b + (b - a) * 0.5 + jitter2() * 0.01) : snap({coord(rng), coord(rng)});
     Triangle<0> t;
     if (glass::setup_triangle<0>({to_clip(a), {}}, {to_clip(b), {}}, {to_clip(c), {}}, {}, kTarget, Cull::none, t) !=
         SetupResult::ok)

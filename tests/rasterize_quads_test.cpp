@@ -59,10 +59,19 @@ TEST(RasterizeQuads, CoversExactlyTheHalfSpacePixelsWithTheirEdgeValues) {
   const Rect target{0, 0, 203, 157};
   int triangles = 0, blocks_total = 0;
   std::size_t pixels = 0;
+  // Drawn one call at a time, last first (GCC's order for a call's arguments and for an overloaded
+  // operator's operands), so a seed names the same triangles under GCC and clang.
+  const auto xy = [&](std::uniform_real_distribution<float>& d) {
+    const float y = d(rng), x = d(rng);
+    return glass::vec2(x, y);
+  };
   for (int i = 0; i < 4000; ++i) {
-    glass::vec4 a(ndc(rng), ndc(rng), 0.5f, 1), b(ndc(rng), ndc(rng), 0.5f, 1), c(ndc(rng), ndc(rng), 0.5f, 1);
-    if (i % 3 == 1) b = a + glass::vec4(tiny(rng), tiny(rng), 0, 0), c = a + glass::vec4(tiny(rng), tiny(rng), 0, 0);
-    if (i % 3 == 2) c = a + (b - a) * unit(rng) + glass::vec4(tiny(rng) * 0.1f, 0, 0, 0);  // a sliver
+    glass::vec4 a(xy(ndc), 0.5f, 1), b(xy(ndc), 0.5f, 1), c(xy(ndc), 0.5f, 1);
+    if (i % 3 == 1) b = a + glass::vec4(xy(tiny), 0, 0), c = a + glass::vec4(xy(tiny), 0, 0);
+    if (i % 3 == 2) {  // a sliver
+      const float dx = tiny(rng) * 0.1f, along = unit(rng);
+      c = a + (b - a) * along + glass::vec4(dx, 0, 0, 0);
+    }
     Triangle<0> t;
     if (glass::setup_triangle<0>({a, {}}, {b, {}}, {c, {}}, {}, target, glass::Cull::none, t) != glass::SetupResult::ok)
       continue;

@@ -31,7 +31,9 @@ std::vector<vec3> inputs(unsigned seed, std::size_t count) {
                          vec3(1e38f, 1e38f, 1e38f), vec3(inf, 0, 0), vec3(nan, 1, 1), vec3(0, 0, 1), vec3(0, 0, -1)};
   while (v.size() < count) {
     const float scale = std::exp2(std::round(e(rng)));
-    v.push_back(vec3(u(rng), u(rng), u(rng)) * (v.size() % 3 == 0 ? 1.0f : scale));
+    vec3 r(0);  // drawn one call at a time, last first (GCC's order), so a seed names the same inputs under GCC and clang
+    for (int k = 2; k >= 0; --k) r[k] = u(rng);
+    v.push_back(r * (v.size() % 3 == 0 ? 1.0f : scale));
   }
   return v;
 }

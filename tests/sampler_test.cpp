@@ -430,14 +430,22 @@ TEST(SamplerNonFinite, CoordinatesOfAnyMagnitudeStayInsideTheLevel) {
   for (auto [w, h] : {std::pair{4, 2}, {1, 1}, {3, 3}, {5, 1}}) {
     glass::MipLevel level;
     level.width = w, level.height = h;
-    for (int k = 0; k < w * h; ++k) level.texels.push_back(vec4(unit(rng), unit(rng), unit(rng), 1));
+    for (int k = 0; k < w * h; ++k) {  // drawn one call at a time, last first (GCC's order), so a seed names
+      vec4 t(1);                        // the same texels and coordinates under GCC and clang
+      for (int c = 2; c >= 0; --c) t[c] = unit(rng);
+      level.texels.push_back(t);
+    }
     vec4 lo = kBorderColor, hi = kBorderColor;
     for (const vec4& t : level.texels) lo = glm::min(lo, t), hi = glm::max(hi, t);
     for (Wrap wu : kWraps)
       for (Wrap wv : kWraps)
         for (int k = 0; k < 2000; ++k) {
-          const auto coord = [&] { return (unit(rng) < 0.5f ? -1.0f : 1.0f) * std::pow(10.0f, exponent(rng)); };
-          const vec2 uv(coord(), coord());
+          const auto coord = [&] {
+            const float sign = unit(rng) < 0.5f ? -1.0f : 1.0f;  // the sign first, as GCC drew it (operands are unsequenced too)
+            return sign * std::pow(10.0f, exponent(rng));
+          };
+          const float v = coord(), u = coord();
+          const vec2 uv(u, v);
           const glass::SamplerState s = state(wu, wv);
           const vec4 n = glass::sample_nearest(level, uv, s), l = glass::sample_bilinear(level, uv, s);
           ASSERT_TRUE(n == kBorderColor || std::find(level.texels.begin(), level.texels.end(), n) != level.texels.end())
@@ -457,7 +465,10 @@ glass::Texture random_texture(int width, int height, unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<float> unit(0.0f, 1.0f);
   glass::Image picture(width, height);
-  for (vec4& p : picture.pixels) p = vec4(unit(rng), unit(rng), unit(rng), 1);
+  for (vec4& p : picture.pixels) {  // drawn one call at a time, last first (GCC's order), as above
+    p = vec4(1);
+    for (int c = 2; c >= 0; --c) p[c] = unit(rng);
+  }
   return glass::Texture(picture);
 }
 
@@ -606,7 +617,8 @@ TEST(MipFilterLinear, LambdaOneAndAHalfIsTheMeanOfLevelsOneAndTwo) {
   std::mt19937 rng(6);
   std::uniform_real_distribution<float> unit(0.0f, 1.0f);
   for (int k = 0; k < 200; ++k) {
-    const vec2 uv(unit(rng), unit(rng));
+    const float v = unit(rng), u = unit(rng);  // last first (GCC's order), as above
+    const vec2 uv(u, v);
     const vec4 l1 = glass::sample_bilinear(t.level(1), uv, s.state), l2 = glass::sample_bilinear(t.level(2), uv, s.state);
     ASSERT_GT(glm::length(l1 - l2), 1e-4f);  // the levels differ here, so the blend is seen
     EXPECT_TRUE(near(glass::texture_grad(biased, uv, {2 * kTexel64, 0}, {0, 2 * kTexel64}), (l1 + l2) * 0.5f, 1e-6f));
@@ -677,7 +689,8 @@ TEST(SamplerAnisotropic, SixteenToOneIsTheMeanOfSixteenProbesAlongTheMajorAxis) 
   std::uniform_real_distribution<float> unit(0.0f, 1.0f);
   const vec2 long_u(32 * kTexel64, 0), short_v(0, 2 * kTexel64);  // 32 by 2 texels: 16:1, λ = log2(32/16) = 1
   for (int k = 0; k < 100; ++k) {
-    const vec2 uv(unit(rng), unit(rng));
+    const float v = unit(rng), u = unit(rng);  // last first (GCC's order), as above
+    const vec2 uv(u, v);
     const vec4 aniso = glass::texture_grad(anisotropic(t, 16), uv, long_u, short_v);
     EXPECT_TRUE(near(aniso, probes(anisotropic(t, 16), uv, long_u, 16, 32), 1e-6f));
     // The major axis may be the y one, and either sign.

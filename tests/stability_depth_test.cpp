@@ -52,8 +52,12 @@ glass::DrawStats draw(glass::RenderTarget& t, const std::vector<vec3>& v, const 
 std::vector<vec3> random_triangle(std::mt19937& rng) {
   const double d = uniform(rng, 2, 30);
   std::vector<vec3> v;
-  for (int k = 0; k < 3; ++k)
-    v.push_back(vec3(float(uniform(rng, -0.6, 0.6) * d), float(uniform(rng, -0.6, 0.6) * d), float(-d + uniform(rng, -0.5, 0.5) * d)));
+  for (int k = 0; k < 3; ++k) {
+    // Drawn one call at a time, last first (GCC's order), so a seed names the same scenes under GCC and clang.
+    const float z = float(-d + uniform(rng, -0.5, 0.5) * d), y = float(uniform(rng, -0.6, 0.6) * d),
+                x = float(uniform(rng, -0.6, 0.6) * d);
+    v.push_back(vec3(x, y, z));
+  }
   return v;
 }
 
@@ -153,9 +157,12 @@ TEST(StabilityDepth, TrianglesSharingAnEdgeNeverTieOnIt) {
     SCOPED_TRACE("seed " + std::to_string(seed) + ", trial " + std::to_string(trial));
     // A planar quad: centre, two spanning vectors, seen from any angle.
     const double d = uniform(rng, 2, 30);
-    const vec3 c(float(uniform(rng, -0.3, 0.3) * d), float(uniform(rng, -0.3, 0.3) * d), float(-d));
-    const vec3 u(float(uniform(rng, -0.5, 0.5) * d), float(uniform(rng, -0.5, 0.5) * d), float(uniform(rng, -0.5, 0.5) * d));
-    const vec3 w(float(uniform(rng, -0.5, 0.5) * d), float(uniform(rng, -0.5, 0.5) * d), float(uniform(rng, -0.5, 0.5) * d));
+    const float cy = float(uniform(rng, -0.3, 0.3) * d), cx = float(uniform(rng, -0.3, 0.3) * d);  // last first
+    const float uz = float(uniform(rng, -0.5, 0.5) * d), uy = float(uniform(rng, -0.5, 0.5) * d),
+                ux = float(uniform(rng, -0.5, 0.5) * d);
+    const float wz = float(uniform(rng, -0.5, 0.5) * d), wy = float(uniform(rng, -0.5, 0.5) * d),
+                wx = float(uniform(rng, -0.5, 0.5) * d);
+    const vec3 c(cx, cy, float(-d)), u(ux, uy, uz), w(wx, wy, wz);
     const std::vector<vec3> quad{c - u - w, c + u - w, c + u + w, c - u + w};
     glass::RenderTarget t = blank();
     const glass::DrawStats s = draw(t, quad, {0, 1, 2, 0, 2, 3}, kRed);
@@ -181,9 +188,12 @@ TEST(StabilityDepth, OnePlaneTriangulatedTwoWaysAgreesToWithinTheSnapping) {
   for (int trial = 0; trial < 100; ++trial) {
     SCOPED_TRACE("seed " + std::to_string(seed) + ", trial " + std::to_string(trial));
     const double d = uniform(rng, 2, 30);
-    const vec3 c(float(uniform(rng, -0.3, 0.3) * d), float(uniform(rng, -0.3, 0.3) * d), float(-d));
-    const vec3 u(float(uniform(rng, -0.5, 0.5) * d), float(uniform(rng, -0.5, 0.5) * d), float(uniform(rng, -0.2, 0.2) * d));
-    const vec3 w(float(uniform(rng, -0.5, 0.5) * d), float(uniform(rng, -0.5, 0.5) * d), float(uniform(rng, -0.2, 0.2) * d));
+    const float cy = float(uniform(rng, -0.3, 0.3) * d), cx = float(uniform(rng, -0.3, 0.3) * d);  // last first
+    const float uz = float(uniform(rng, -0.2, 0.2) * d), uy = float(uniform(rng, -0.5, 0.5) * d),
+                ux = float(uniform(rng, -0.5, 0.5) * d);
+    const float wz = float(uniform(rng, -0.2, 0.2) * d), wy = float(uniform(rng, -0.5, 0.5) * d),
+                wx = float(uniform(rng, -0.5, 0.5) * d);
+    const vec3 c(cx, cy, float(-d)), u(ux, uy, uz), w(wx, wy, wz);
     const std::vector<vec3> q{c - u - w, c + u - w, c + u + w, c - u + w};
     glass::RenderTarget a = blank(), b = blank();
     draw(a, q, {0, 1, 2, 0, 2, 3}, kRed);

@@ -197,7 +197,10 @@ TEST(StabilityGeometry, SliverTriangleBelowOneHundredthOfADegree) {
   for (int k = 0; k <= n; ++k) {
     const dvec2 p = apex + radius * dvec2(std::cos(start + k * step), std::sin(start + k * step));
     fan.push_back(p);
-    vertices.push_back({clip_at(p.x, p.y, uniform(rng, 0, 1), uniform(rng, 0.5, 4)), float(uniform(rng, 0, 1))});
+    // Drawn one call at a time, clip_at's arguments last first (GCC's order), so a seed names the
+    // same fan under GCC and clang (a braced list's elements are in order already).
+    const double w = uniform(rng, 0.5, 4), z = uniform(rng, 0, 1);
+    vertices.push_back({clip_at(p.x, p.y, z, w), float(uniform(rng, 0, 1))});
   }
   std::vector<std::uint32_t> indices;
   for (std::uint32_t k = 1; k <= std::uint32_t(n); ++k) {
@@ -410,8 +413,9 @@ TEST(StabilityGeometry, TriangleSpanningTheEyePlaneCoversWhatTheEyeSees) {
     std::array<vec4, 3> t;
     for (vec4& p : t) {
       const double w = uniform(rng, -2, 2);
-      p = vec4(float(uniform(rng, -1.5, 1.5) * std::abs(w)), float(uniform(rng, -1.5, 1.5) * std::abs(w)),
-               float(uniform(rng, -0.2, 1.2) * w), float(w));
+      const float z = float(uniform(rng, -0.2, 1.2) * w), y = float(uniform(rng, -1.5, 1.5) * std::abs(w)),
+                  x = float(uniform(rng, -1.5, 1.5) * std::abs(w));  // last first (GCC's order), as above
+      p = vec4(x, y, z, float(w));
     }
     const bool front = t[0].w > 0 || t[1].w > 0 || t[2].w > 0, behind = t[0].w < 0 || t[1].w < 0 || t[2].w < 0;
     if (!front || !behind) continue;

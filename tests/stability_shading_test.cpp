@@ -362,7 +362,11 @@ TEST(StabilityShading, SpecularExponentZeroAndTenThousand) {
   std::mt19937 rng(6);
   std::normal_distribution<float> g;
   for (int k = 0; k < 1000; ++k) {
-    const vec3 a = glm::normalize(vec3(g(rng), g(rng), g(rng))), b = glm::normalize(vec3(g(rng), g(rng), g(rng)));
+    // Drawn one call at a time, last first (GCC's order), so a seed names the same vectors under GCC and clang.
+    vec3 ra(0), rb(0);
+    for (int c = 2; c >= 0; --c) ra[c] = g(rng);
+    for (int c = 2; c >= 0; --c) rb[c] = g(rng);
+    const vec3 a = glm::normalize(ra), b = glm::normalize(rb);
     for (float e : {0.0f, 10000.0f}) {
       const float p = glass::phong_specular(n, a, b, e), bp = glass::blinn_phong_specular(n, a, b, e);
       EXPECT_TRUE(p >= 0 && p <= 1) << p;
@@ -503,7 +507,10 @@ TEST(StabilityShading, NormalMapTexelsNotUnitLengthLightAsTheirDirection) {
   glass::Image noise(16, 16);
   std::mt19937 rng(66);
   std::uniform_real_distribution<float> unit(0, 1);
-  for (vec4& p : noise.pixels) p = vec4(unit(rng), unit(rng), unit(rng), 1);
+  for (vec4& p : noise.pixels) {  // last first (GCC's order), as above
+    p = vec4(1);
+    for (int c = 2; c >= 0; --c) p[c] = unit(rng);
+  }
   const glass::Texture random(noise);
   for (const RenderTarget& t : {render(quad, with_map(make_shader<glass::TangentSpaceNormalMapShader>(s), &random)),
                                 render(quad, with_map(make_shader<glass::WorldSpaceNormalMapShader>(s), &random))}) {

@@ -353,9 +353,15 @@ TEST(StabilityTangents, MixedMeshWithRandomPerturbations) {
     std::uniform_real_distribution<float> jitter(-1, 1), unit(0, 1);
     std::uniform_int_distribution<std::size_t> pick(0, m.vertices.size() - 1);
     for (MeshVertex& v : m.vertices) {
-      v.position += vec3(jitter(rng), jitter(rng), jitter(rng)) * 1e-3f;
-      v.uv += vec2(jitter(rng), jitter(rng)) * 1e-3f;
-      v.normal += vec3(jitter(rng), jitter(rng), jitter(rng)) * 0.3f;
+      // Drawn one call at a time, last first (GCC's order), so a seed names the same mesh under GCC and clang.
+      vec3 dp(0), dn(0);
+      vec2 duv(0);
+      for (int k = 2; k >= 0; --k) dp[k] = jitter(rng);
+      for (int k = 1; k >= 0; --k) duv[k] = jitter(rng);
+      for (int k = 2; k >= 0; --k) dn[k] = jitter(rng);
+      v.position += dp * 1e-3f;
+      v.uv += duv * 1e-3f;
+      v.normal += dn * 0.3f;
       if (unit(rng) < 0.05f) v.normal = vec3(0);
     }
     for (MeshVertex& v : m.vertices)

@@ -54,7 +54,9 @@ Texture random_texture(int w, int h, unsigned seed) {
   glass::Image image(w, h);
   std::mt19937 rng(seed);
   std::uniform_real_distribution<float> value(-1.0f, 2.0f);
-  for (vec4& p : image.pixels) p = vec4(value(rng), value(rng), value(rng), value(rng));
+  // Drawn one call at a time, last first (GCC's order), so a seed names the same texels under GCC and clang.
+  for (vec4& p : image.pixels)
+    for (int c = 3; c >= 0; --c) p[c] = value(rng);
   return Texture(image);
 }
 

@@ -68,7 +68,11 @@ TEST(TriangleTangents, RotatedUvsByHand) {
 TEST(Orthonormalize, RandomInputsGiveOrthonormalFrames) {
   std::mt19937 rng(20261212);
   std::uniform_real_distribution<float> x(-1.0f, 1.0f);
-  const auto random_vec3 = [&] { return vec3(x(rng), x(rng), x(rng)); };
+  const auto random_vec3 = [&] {  // drawn one call at a time, last first (GCC's order), so a seed names the
+    vec3 v(0);                     // same vectors under GCC and clang
+    for (int k = 2; k >= 0; --k) v[k] = x(rng);
+    return v;
+  };
   int frames = 0;
   for (int i = 0; i < 10000; ++i) {
     const vec3 n = random_vec3(), t = random_vec3(), b = random_vec3();
@@ -112,7 +116,11 @@ TEST(OrthonormalTangentFromNormal, DuffFrameIsOrthonormalAndRightHanded) {
   std::uniform_real_distribution<float> x(-1.0f, 1.0f);
   std::vector<vec3> normals = {{0, 0, 1}, {0, 0, -1}, {1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, -0.0f},
                                {1e-20f, 0, -1}, {0, 1e-8f, -1}};
-  for (int i = 0; i < 10000; ++i) normals.push_back(vec3(x(rng), x(rng), x(rng)));
+  for (int i = 0; i < 10000; ++i) {
+    vec3 n(0);
+    for (int k = 2; k >= 0; --k) n[k] = x(rng);  // last first (GCC's order), as above
+    normals.push_back(n);
+  }
   for (const vec3 raw : normals) {
     const vec3 n = glass::unit_normal(raw), t = glass::orthonormal_tangent_from_normal(raw);
     ASSERT_TRUE(finite(vec4(t, 0))) << raw.x << " " << raw.y << " " << raw.z;

@@ -176,7 +176,9 @@ TEST_F(TextureSystem, BilinearAgreesWithOiioInsideTheUnitSquare) {
   float worst = 0;
   for (const WrapPair& w : {kWrapPairs[0], kWrapPairs[1]})
     for (int k = 0; k < 5000; ++k) {
-      const vec2 uv(unit(rng), unit(rng));
+      // Drawn one call at a time, last first (GCC's order), so a seed names the same points under GCC and clang.
+      const float v = unit(rng), u = unit(rng);
+      const vec2 uv(u, v);
       const float d = max_abs(glass_sample(uv, w.glass, true), oiio(uv, w.oiio, OIIO::TextureOpt::InterpBilinear));
       worst = std::max(worst, d);
       ASSERT_LE(d, kTolerance) << w.name << " at (" << uv.x << ", " << uv.y << ")";
@@ -193,7 +195,8 @@ TEST_F(TextureSystem, BilinearAgreesWithOiioForEveryWrapModeBeyondTheUnitSquare)
   float worst = 0;
   for (const WrapPair& w : kWrapPairs)
     for (int k = 0; k < 5000; ++k) {
-      const vec2 uv(coord(rng), coord(rng));
+      const float v = coord(rng), u = coord(rng);  // last first, as above
+      const vec2 uv(u, v);
       const float d = max_abs(glass_sample(uv, w.glass, true), oiio(uv, w.oiio, OIIO::TextureOpt::InterpBilinear));
       worst = std::max(worst, d);
       ASSERT_LE(d, kTolerance) << w.name << " at (" << uv.x << ", " << uv.y << ")";
@@ -210,7 +213,9 @@ TEST_F(TextureSystem, NearestAgreesWithOiioClosestAwayFromTexelEdges) {
   int compared = 0;
   for (const WrapPair& w : kWrapPairs)
     for (int k = 0; k < 4000; ++k) {
-      const vec2 uv = k % 2 ? vec2(inside(rng), inside(rng)) : vec2(beyond(rng), beyond(rng));
+      std::uniform_real_distribution<float>& from = k % 2 ? inside : beyond;
+      const float v = from(rng), u = from(rng);  // last first, as above
+      const vec2 uv(u, v);
       if (near_edge(uv.x * kWidth) || near_edge(uv.y * kHeight)) continue;
       ++compared;
       const vec3 g = glass_sample(uv, w.glass, false), o = oiio(uv, w.oiio, OIIO::TextureOpt::InterpClosest);

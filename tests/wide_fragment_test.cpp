@@ -119,12 +119,24 @@ LitScene random_lit_scene(unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<float> pos(-1.5f, 1.5f), unit(0, 1), small(-0.02f, 0.02f);
   LitScene s;
+  // Drawn one call at a time, each constructor's arguments and add's last first (GCC's order), so
+  // a seed names the same scene under GCC and clang.
+  const auto random_pos = [&] {
+    vec3 p(0);
+    for (int k = 2; k >= 0; --k) p[k] = pos(rng);
+    return p;
+  };
+  const auto random_small = [&](int n) {  // the first n coordinates, the others 0
+    vec3 p(0);
+    for (int k = n - 1; k >= 0; --k) p[k] = small(rng);
+    return p;
+  };
   const auto vertex = [&](vec3 p) {
     glass::MeshVertex v;
     v.position = p;
     const float kind = unit(rng);
     v.normal = kind < 0.05f ? vec3(0) : kind < 0.1f ? vec3(1e-25f, 0, 0) : kind < 0.15f ? vec3(3e20f, -1e20f, 0)
-                                                                       : vec3(pos(rng), pos(rng), pos(rng));
+                                                                       : random_pos();
     return v;
   };
   const auto add = [&](vec3 a, vec3 b, vec3 c) {
@@ -133,12 +145,14 @@ LitScene random_lit_scene(unsigned seed) {
       s.vertices.push_back(vertex(p));
     }
   };
-  for (int i = 0; i < 300; ++i) add(vec3(pos(rng), pos(rng), pos(rng)), vec3(pos(rng), pos(rng), pos(rng)),
-                                    vec3(pos(rng), pos(rng), pos(rng)));
+  for (int i = 0; i < 300; ++i) {
+    const vec3 c = random_pos(), b = random_pos(), a = random_pos();
+    add(a, b, c);
+  }
   for (int i = 0; i < 300; ++i) {  // slivers and tiny triangles
-    const vec3 a(pos(rng), pos(rng), pos(rng));
-    const vec3 b = i % 2 ? a + vec3(small(rng), small(rng), 0) : vec3(pos(rng), pos(rng), pos(rng));
-    add(a, b, a + vec3(small(rng), small(rng), small(rng)));
+    const vec3 a = random_pos();
+    const vec3 b = i % 2 ? a + random_small(2) : random_pos();
+    add(a, b, a + random_small(3));
   }
   s.lights.ambient = vec3(0.05f, 0.07f, 0.1f);
   s.lights.points.push_back({vec3(2, 2, 3), vec3(1, 0.9f, 0.8f), 1.0f, 0.1f, 0.02f});
@@ -146,7 +160,7 @@ LitScene random_lit_scene(unsigned seed) {
   s.lights.points.push_back({vec3(0, 0, -30), vec3(0.3f), 0.0f, 0.0f, 0.0f});  // no attenuation terms: k = 0
   s.lights.directionals.push_back({vec3(-1, -1, -1), vec3(0.2f, 0.3f, 0.2f)});
   s.lights.directionals.push_back({vec3(0), vec3(0.1f)});  // no direction
-  s.material.diffuse = vec3(unit(rng), unit(rng), unit(rng));
+  for (int k = 2; k >= 0; --k) s.material.diffuse[k] = unit(rng);
   s.material.specular = vec3(0.6f);
   s.view_projection = glm::perspective(1.0f, float(kWidth) / kHeight, 0.1f, 20.0f) *
                       glm::lookAt(vec3(0.3f, 0.2f, 3.5f), vec3(0), vec3(0, 1, 0));
