@@ -125,7 +125,7 @@ GLASS_INLINE_FRAGMENT inline void process_fragment(RenderTarget& target, const S
 //   fan, the convex hull or ears would each move the polygon's edges off the edges its
 //   neighbours share (tests/property_test.cpp's tetrahedra showed cracks); this fan does not.
 template <int N>
-int fan_apex(const ClipPolygon<N>& polygon, const Rect& viewport, int subpixel_bits, FanWinding& winding) {
+int fan_apex(const ClipPolygon<N>& polygon, const Rect& viewport, int subpixel_bits, std::optional<FanWinding>& winding) {
   const int n = polygon.count;
   std::array<std::array<std::int64_t, 2>, kMaxClipVertices> w;
   for (int i = 0; i < n; ++i) w[std::size_t(i)] = snap_to_window(polygon.vertices[std::size_t(i)].position, viewport, subpixel_bits);
@@ -145,7 +145,8 @@ int fan_apex(const ClipPolygon<N>& polygon, const Rect& viewport, int subpixel_b
     }
     if (same_winding) return apex;
   }
-  for (int k = 1; k + 1 < n; ++k) winding.add(w[0], w[std::size_t(k)], w[std::size_t(k + 1)]);
+  winding.emplace();
+  for (int k = 1; k + 1 < n; ++k) winding->add(w[0], w[std::size_t(k)], w[std::size_t(k + 1)]);
   return 0;
 }
 
@@ -171,7 +172,9 @@ void set_up_primitive(const std::vector<VertexOut<V>>& shaded, std::span<const s
     return;
   }
   if (clipped == ClipResult::clipped) ++stats.triangles_clipped;
-  FanWinding winding;  // filled in only for a polygon that snapped to one crossing itself
+  // Only for a polygon that snapped to one crossing itself: an optional, since a FanWinding is
+  // 800 bytes, and zeroing one for every triangle cost Sphere400kPhong 6 % at 1 thread.
+  std::optional<FanWinding> winding;
   const int n = polygon.count, apex = n > 3 ? fan_apex(polygon, viewport, subpixel_bits, winding) : 0;
   for (int k = 1; k + 1 < n; ++k) {  // the clipped polygon as a fan
     Triangle<N> t;                   // setup
@@ -182,7 +185,7 @@ void set_up_primitive(const std::vector<VertexOut<V>>& shaded, std::span<const s
     if (setup == SetupResult::zero_area) ++stats.triangles_zero_area;
     if (setup != SetupResult::ok) continue;
     ++stats.triangles_rasterized;
-    emit(t, k - 1, clipped == ClipResult::clipped, winding.count > 0 ? &winding : nullptr);
+    emit(t, k - 1, clipped == ClipResult::clipped, winding ? &*winding : nullptr);
   }
 }
 
