@@ -147,6 +147,21 @@ TEST(StabilityDepth, SameTriangleWithItsVerticesRotatedAgreesToOneUlp) {
     std::printf("rotated vertex order: %d of %d pixels differ, by at most %d ulps\n", differing, pixels, worst);
 }
 
+// A planar quad 2 to 30 units in front of the eye: a centre, and two spanning vectors whose z
+// reaches ±z_spread times the distance. Drawn one value at a time, last first (GCC's order), so a
+// seed names the same quads under GCC and clang.
+std::vector<vec3> random_planar_quad(std::mt19937& rng, double z_spread) {
+  const double d = uniform(rng, 2, 30);
+  const float cy = float(uniform(rng, -0.3, 0.3) * d), cx = float(uniform(rng, -0.3, 0.3) * d);
+  const auto spanning = [&] {
+    const float z = float(uniform(rng, -z_spread, z_spread) * d), y = float(uniform(rng, -0.5, 0.5) * d),
+                x = float(uniform(rng, -0.5, 0.5) * d);
+    return vec3(x, y, z);
+  };
+  const vec3 c(cx, cy, float(-d)), u = spanning(), w = spanning();
+  return {c - u - w, c + u - w, c + u + w, c - u + w};
+}
+
 // A quad split into two triangles along a shared edge, drawn with less into a cleared depth
 // buffer: every fragment passes (fragments_depth_passed == fragments_generated): a pixel on the
 // shared edge belongs to one triangle only, so no depth tie between the two is ever tested.
@@ -156,14 +171,7 @@ TEST(StabilityDepth, TrianglesSharingAnEdgeNeverTieOnIt) {
   for (int trial = 0; trial < 100; ++trial) {
     SCOPED_TRACE("seed " + std::to_string(seed) + ", trial " + std::to_string(trial));
     // A planar quad: centre, two spanning vectors, seen from any angle.
-    const double d = uniform(rng, 2, 30);
-    const float cy = float(uniform(rng, -0.3, 0.3) * d), cx = float(uniform(rng, -0.3, 0.3) * d);  // last first
-    const float uz = float(uniform(rng, -0.5, 0.5) * d), uy = float(uniform(rng, -0.5, 0.5) * d),
-                ux = float(uniform(rng, -0.5, 0.5) * d);
-    const float wz = float(uniform(rng, -0.5, 0.5) * d), wy = float(uniform(rng, -0.5, 0.5) * d),
-                wx = float(uniform(rng, -0.5, 0.5) * d);
-    const vec3 c(cx, cy, float(-d)), u(ux, uy, uz), w(wx, wy, wz);
-    const std::vector<vec3> quad{c - u - w, c + u - w, c + u + w, c - u + w};
+    const std::vector<vec3> quad = random_planar_quad(rng, 0.5);
     glass::RenderTarget t = blank();
     const glass::DrawStats s = draw(t, quad, {0, 1, 2, 0, 2, 3}, kRed);
     EXPECT_EQ(s.fragments_depth_passed, s.fragments_generated);
@@ -187,14 +195,7 @@ TEST(StabilityDepth, OnePlaneTriangulatedTwoWaysAgreesToWithinTheSnapping) {
   int pixels = 0, worst_ulps = 0;
   for (int trial = 0; trial < 100; ++trial) {
     SCOPED_TRACE("seed " + std::to_string(seed) + ", trial " + std::to_string(trial));
-    const double d = uniform(rng, 2, 30);
-    const float cy = float(uniform(rng, -0.3, 0.3) * d), cx = float(uniform(rng, -0.3, 0.3) * d);  // last first
-    const float uz = float(uniform(rng, -0.2, 0.2) * d), uy = float(uniform(rng, -0.5, 0.5) * d),
-                ux = float(uniform(rng, -0.5, 0.5) * d);
-    const float wz = float(uniform(rng, -0.2, 0.2) * d), wy = float(uniform(rng, -0.5, 0.5) * d),
-                wx = float(uniform(rng, -0.5, 0.5) * d);
-    const vec3 c(cx, cy, float(-d)), u(ux, uy, uz), w(wx, wy, wz);
-    const std::vector<vec3> q{c - u - w, c + u - w, c + u + w, c - u + w};
+    const std::vector<vec3> q = random_planar_quad(rng, 0.2);
     glass::RenderTarget a = blank(), b = blank();
     draw(a, q, {0, 1, 2, 0, 2, 3}, kRed);
     draw(b, q, {0, 1, 3, 1, 2, 3}, kRed);

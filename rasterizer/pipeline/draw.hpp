@@ -1,7 +1,6 @@
 // draw<Shader>(): the whole pipeline, one stage a call, in the order of DESIGN.md's diagram.
 #pragma once
 
-#include <algorithm>
 #include <bit>
 #include <optional>
 #include <span>

@@ -146,13 +146,7 @@ std::array<double, N> varyings_at_wide(const Triangle<N>& t, int x, int y, Inter
 template <int N>
 unsigned quad_coverage(const Triangle<N>& t, int x, int y) {
   unsigned bits = 0;
-  for (int k = 0; k < 4; ++k) {
-    const std::int64_t cx = std::int64_t((x & ~1) + k % 2) * kSubpixelScale + kSubpixelScale / 2;
-    const std::int64_t cy = std::int64_t((y & ~1) + k / 2) * kSubpixelScale + kSubpixelScale / 2;
-    bool inside = true;
-    for (int i = 0; i < 3; ++i) inside = inside && t.edges[std::size_t(i)].at(cx, cy) >= t.edges[std::size_t(i)].min_inside;
-    bits |= unsigned(inside) << k;
-  }
+  for (int k = 0; k < 4; ++k) bits |= unsigned(covers_centre(t.edges, (x & ~1) + k % 2, (y & ~1) + k / 2)) << k;
   return bits;
 }
 

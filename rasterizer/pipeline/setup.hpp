@@ -106,8 +106,21 @@ inline EdgeEquation make_edge(const std::array<std::int64_t, 2>& from, const std
   return e;
 }
 
+// The edges of the snapped triangle w (positive area), edge i opposite vertex i.
+inline std::array<EdgeEquation, 3> make_edges(const std::array<std::array<std::int64_t, 2>, 3>& w) {
+  return {make_edge(w[1], w[2]), make_edge(w[2], w[0]), make_edge(w[0], w[1])};
+}
+
+// Whether pixel (x, y)'s centre, x·256 + 128, is inside all three edges (the top-left rule).
+inline bool covers_centre(const std::array<EdgeEquation, 3>& edges, int x, int y) {
+  const std::int64_t cx = std::int64_t(x) * kSubpixelScale + kSubpixelScale / 2;
+  const std::int64_t cy = std::int64_t(y) * kSubpixelScale + kSubpixelScale / 2;
+  return edges[0].at(cx, cy) >= edges[0].min_inside && edges[1].at(cx, cy) >= edges[1].min_inside &&
+         edges[2].at(cx, cy) >= edges[2].min_inside;
+}
+
 // The pixels of a clipped polygon that snapped to one that crosses itself (draw.hpp,
-// polygon_fan): its fan from vertex 0, each triangle counted +1 or -1 by its winding. A pixel
+// fan_apex): its fan from vertex 0, each triangle counted +1 or -1 by its winding. A pixel
 // is covered where the sum, the polygon's winding number at the pixel centre, is not zero, by
 // the first fan triangle of the sum's sign that covers it: so once, though the fan's triangles
 // overlap. The sum across a shared edge is the same as before, since the fan is unchanged.
@@ -119,14 +132,9 @@ struct FanWinding {
 
   // Whether fan triangle `fan` is the one that covers pixel (x, y).
   bool keeps(int fan, int x, int y) const {
-    const std::int64_t cx = std::int64_t(x) * kSubpixelScale + kSubpixelScale / 2;
-    const std::int64_t cy = std::int64_t(y) * kSubpixelScale + kSubpixelScale / 2;
     int winding = 0, first[2] = {-1, -1};  // the first covering triangle of sign -1, +1
     for (int j = 0; j < count; ++j) {
-      const auto& e = edges[std::size_t(j)];
-      if (sign[std::size_t(j)] == 0 || e[0].at(cx, cy) < e[0].min_inside || e[1].at(cx, cy) < e[1].min_inside ||
-          e[2].at(cx, cy) < e[2].min_inside)
-        continue;
+      if (sign[std::size_t(j)] == 0 || !covers_centre(edges[std::size_t(j)], x, y)) continue;
       winding += sign[std::size_t(j)];
       int& f = first[sign[std::size_t(j)] > 0];
       if (f < 0) f = j;
@@ -138,9 +146,7 @@ struct FanWinding {
   void add(std::array<std::int64_t, 2> a, std::array<std::int64_t, 2> b, std::array<std::int64_t, 2> c) {
     const std::int64_t area2 = (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]);
     if (area2 < 0) std::swap(b, c);
-    const std::array<std::array<std::int64_t, 2>, 3> v{a, b, c};
-    auto& e = edges[std::size_t(count)];
-    for (int i = 0; i < 3; ++i) e[std::size_t(i)] = make_edge(v[std::size_t((i + 1) % 3)], v[std::size_t((i + 2) % 3)]);
+    edges[std::size_t(count)] = make_edges({a, b, c});
     sign[std::size_t(count++)] = area2 > 0 ? 1 : area2 < 0 ? -1 : 0;
   }
 };
@@ -193,7 +199,7 @@ SetupResult setup_triangle(const ClipVertex<N>& a, const ClipVertex<N>& b, const
     t.z_deltas[i] = t.z[i + 1] - t.z[0];
     for (int k = 0; k < N; ++k) t.varying_deltas[i][k] = t.varyings[i + 1][k] - t.varyings[0][k];
   }
-  for (int i = 0; i < 3; ++i) t.edges[i] = make_edge(t.window[(i + 1) % 3], t.window[(i + 2) % 3]);
+  t.edges = make_edges(t.window);
   // Pixel x is a candidate when its centre, x·256 + 128, lies in [min, max].
   const auto lo = [](std::int64_t m) { return int(floor_div(m - kSubpixelScale / 2 + kSubpixelScale - 1, kSubpixelScale)); };
   const auto hi = [](std::int64_t m) { return int(floor_div(m - kSubpixelScale / 2, kSubpixelScale)) + 1; };

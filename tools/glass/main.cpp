@@ -400,7 +400,8 @@ int main(int argc, char** argv) {
   ViewArgs view_args;
   CLI::App* view = app.add_subcommand("view", "Open a window onto a scene (none: the showcase): orbit, views, screenshots");
   view->add_option("scene", view_args.scene, "Scene file (.json)")->type_name("FILE");
-  view->add_option("--size", view_args.size, "Window size, overriding the scene's (e.g. 960x540)")
+  std::string view_size;
+  view->add_option("--size", view_size, "Window size, overriding the scene's (e.g. 960x540)")
       ->type_name("WxH")
       ->check(size_check());
   view->add_option("--script", view_args.script, "Drive the window from FILE (drag, wheel, key, screenshot, quit)")
@@ -423,7 +424,13 @@ int main(int argc, char** argv) {
       list_views();
       return 0;
     }
-    if (view->parsed()) return run_view(view_args);
+    if (view->parsed()) {
+      if (!view_size.empty()) {
+        const glass::ivec2 size = *parse_pair(view_size, 'x');  // size_check accepted it
+        view_args.width = size.x, view_args.height = size.y;
+      }
+      return run_view(view_args);
+    }
     return run_render(args);  // `glass` alone: `glass render`, the showcase
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;  // --help and --version exit 0; every usage error 2

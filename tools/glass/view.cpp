@@ -54,19 +54,16 @@ struct Orbit {
     o.up = glm::normalize(c.up);
     const glm::dvec3 d = glm::dvec3(c.eye) - glm::dvec3(c.target);
     o.distance = glm::length(d);
-    // yaw about up, pitch towards up, in the frame (right, up, back) of the scene's view
-    const glm::dvec3 up = glm::dvec3(o.up);
-    o.pitch = std::asin(std::clamp(glm::dot(d, up) / o.distance, -1.0, 1.0));
-    o.yaw = 0;
+    // yaw about up (0: the scene's own direction), pitch towards up
+    o.pitch = std::asin(std::clamp(glm::dot(d, glm::dvec3(o.up)) / o.distance, -1.0, 1.0));
     return o;
   }
 
   // The eye for `base`'s frame: yaw turns about up, pitch tilts towards it.
   glass::vec3 eye(const glass::Camera& base) const {
     const glm::dvec3 up = glm::dvec3(this->up);
-    glm::dvec3 back = glm::dvec3(base.eye) - glm::dvec3(base.target);
-    back -= glm::dot(back, up) * up;  // the scene's view direction, flattened
-    if (glm::length(back) < 1e-12) back = glm::abs(up.z) < 0.9 ? glm::dvec3(0, 0, 1) : glm::dvec3(1, 0, 0);
+    glm::dvec3 back = glm::dvec3(base.eye) - glm::dvec3(base.target);  // the scene's direction, flattened
+    if (glm::length(back - glm::dot(back, up) * up) < 1e-12) back = std::abs(up.z) < 0.9 ? glm::dvec3(0, 0, 1) : glm::dvec3(1, 0, 0);
     back = glm::normalize(back - glm::dot(back, up) * up);
     const glm::dvec3 right = glm::cross(up, back);
     const glm::dvec3 around = std::cos(yaw) * back + std::sin(yaw) * right;
@@ -193,8 +190,8 @@ int run_view(const ViewArgs& args) {
   const std::string name = args.scene.empty() ? "the showcase" : args.scene;
   std::vector<ScriptLine> script;
   if (!args.script.empty()) script = read_script(args.script);
-  int width = loaded.settings.width, height = loaded.settings.height;
-  if (!args.size.empty()) std::sscanf(args.size.c_str(), "%dx%d", &width, &height);  // checked by the command line
+  const int width = args.width > 0 ? args.width : loaded.settings.width;
+  const int height = args.height > 0 ? args.height : loaded.settings.height;
 
   const char* driver = std::getenv("SDL_VIDEODRIVER");
   const bool headless_driver = driver && (std::string(driver) == "offscreen" || std::string(driver) == "dummy");

@@ -27,7 +27,8 @@ namespace glass_cli {
 
 struct ViewArgs {
   std::string scene;  // empty: the showcase
-  std::string size, script;
+  int width = 0, height = 0;  // 0: the scene's
+  std::string script;
 };
 
 // Runs the window until quit; 0 on a normal quit. Throws glass::Error when there is no display,
