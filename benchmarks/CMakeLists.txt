@@ -1,5 +1,5 @@
 find_package(benchmark REQUIRED)
-set(glass_benchmark_sources pipeline_benchmark.cpp tangents_benchmark.cpp scene_benchmark.cpp)
+set(glass_benchmark_sources pipeline_benchmark.cpp tangents_benchmark.cpp scene_benchmark.cpp view_benchmark.cpp)
 foreach(extra IN ITEMS rasterizer_benchmark.cpp standard_benchmark.cpp standard_scenes.cpp)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${extra})
     list(APPEND glass_benchmark_sources ${extra})
@@ -7,8 +7,9 @@ foreach(extra IN ITEMS rasterizer_benchmark.cpp standard_benchmark.cpp standard_
 endforeach()
 add_executable(glass_benchmarks ${glass_benchmark_sources})
 target_link_libraries(glass_benchmarks PRIVATE glass::glass glass_flags benchmark::benchmark)
-target_include_directories(glass_benchmarks PRIVATE ${PROJECT_SOURCE_DIR}/examples)
-target_compile_definitions(glass_benchmarks PRIVATE GLASS_IMAGES_DIR="${PROJECT_SOURCE_DIR}/images")
+target_include_directories(glass_benchmarks PRIVATE ${PROJECT_SOURCE_DIR}/examples ${PROJECT_SOURCE_DIR}/tools)  # tools: glass/view_frame.hpp
+target_compile_definitions(glass_benchmarks PRIVATE GLASS_IMAGES_DIR="${PROJECT_SOURCE_DIR}/images"
+                                                    GLASS_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
 
 # How a frame's cost grows with triangles and with pixels, the student scene (cost_growth.cpp).
 add_executable(cost_growth cost_growth.cpp standard_scenes.cpp)

@@ -156,6 +156,7 @@ INSTANTIATE_TEST_SUITE_P(
                       BadUsage{{"--view", "nonsense"}, "nonsense"}, BadUsage{{"--samples", "3"}, "'3'"},
                       BadUsage{{"--no-such-option"}, "--no-such-option"},
                       BadUsage{{"--trace-json", "t.json"}, "--trace-pixel"},  // needs a pixel to trace
+                      BadUsage{{"--rasterizer", "zigzag"}, "zigzag"}, BadUsage{{"--light", "1,2"}, "'1,2'"},
                       // Outside the image (64x48, pixels 0..63 x 0..47): checked once the size is known.
                       BadUsage{{"--size", "64x48", "--trace-pixel", "64,10"}, "64,10"}));
 
@@ -165,6 +166,37 @@ TEST(GlassCli, AnUnknownImageExtensionIsAUsageError) {
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_TRUE(contains(r.err, "unknown_extension.xyz")) << r.err;
   EXPECT_FALSE(fs::exists(image));
+}
+
+// --light moves the first point light: a scene without one says so, and writes nothing.
+TEST(GlassCli, ALightForASceneWithoutPointLightsIsAnErrorNamingTheScene) {
+  const fs::path scene = fresh("no_point_light.json"), image = fresh("no_point_light.png");
+  std::ofstream(scene) << "{\"objects\": [{\"mesh\": \"cube\"}]}\n";
+  const Outcome r = run_glass({"render", scene.string(), "-o", image.string(), "--light", "1,2,3"}, "no_point_light");
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_TRUE(contains(r.err, "no_point_light.json has no point light to move")) << r.err;
+  EXPECT_FALSE(fs::exists(image));
+}
+
+// The two rasterizers and a moved light, from the command line: the scanline image is the
+// half-space one's bits; the light changes the image.
+TEST(GlassCliRender, RasterizerAndLightOptionsReachTheRender) {
+  const fs::path halfspace = fresh("rasterizer_halfspace.png"), scanline = fresh("rasterizer_scanline.png"),
+                 lit = fresh("light_moved.png");
+  const std::vector<std::string> common{"render", "-q", minimal_scene(), "--size", "96x72"};
+  const auto run = [&](std::vector<std::string> extra, const fs::path& out, const char* tag) {
+    std::vector<std::string> args = common;
+    args.insert(args.end(), extra.begin(), extra.end());
+    args.insert(args.end(), {"-o", out.string()});
+    const Outcome r = run_glass(args, tag);
+    EXPECT_EQ(r.code, 0) << r.err;
+  };
+  run({}, halfspace, "rasterizer_halfspace");
+  run({"--rasterizer", "scanline"}, scanline, "rasterizer_scanline");
+  run({"--light", "-4,5,3"}, lit, "light_moved");
+  const auto pixels = [](const fs::path& p) { return glass::load_image(p, glass::ColorRole::data).pixels; };
+  EXPECT_EQ(pixels(scanline), pixels(halfspace));
+  EXPECT_NE(pixels(lit), pixels(halfspace));
 }
 
 TEST(GlassCli, AnUnknownCommandIsAUsageError) {
@@ -378,14 +410,14 @@ TEST(GlassView, ScriptedWindowMatchesGlassRenderBitForBit) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   std::ofstream(dir / "script.txt") << "screenshot home.png\n"
-                                       "drag 40 -15\nwheel 2\n"
-                                       "key m\nkey m\nkey f\nkey n\nkey v\nkey v\n"
+                                       "drag 40 -15\nwheel 2\ndrag 12 -6 middle\ndrag 30 10 right\n"
+                                       "key m\nkey m\nkey f\nkey n\nkey x\nkey v\nkey v\n"
                                        "screenshot moved.png\ngrab window.png\nquit\n";
   const Outcome r = run_program("xvfb-run", {"-a", GLASS_CLI, "view", minimal_scene(), "--size", "160x90", "--script", "script.txt"},
                                 "view_script", dir);
   ASSERT_EQ(r.code, 0) << r.out << r.err;
-  for (const char* said : {"shading: unlit\n", "shading: flat\n", "filter: nearest\n", "samples at rest: ", "view: depth\n",
-                           "view: normals\n"})
+  for (const char* said : {"shading: unlit\n", "shading: flat\n", "filter: nearest\n", "samples at rest: ",
+                           "rasterizer: scanline\n", "view: depth\n", "view: normals\n"})
     EXPECT_TRUE(contains(r.out, said)) << said << "\n" << r.out;
 
   // At home: the scene's own camera, so plain `glass render` gives the same file.
@@ -396,8 +428,11 @@ TEST(GlassView, ScriptedWindowMatchesGlassRenderBitForBit) {
 
   const std::vector<std::string> command = printed_command(r.out, "moved.png");
   ASSERT_GT(command.size(), 1u) << r.out;
-  for (const char* option : {"--eye", "--target", "--shading", "--filter", "--samples", "--view"})
+  for (const char* option : {"--eye", "--target", "--light", "--shading", "--filter", "--rasterizer", "--samples", "--view"})
     EXPECT_NE(std::find(command.begin(), command.end(), option), command.end()) << option << " in " << r.out;
+  const auto target = std::find(command.begin(), command.end(), "--target");
+  ASSERT_TRUE(target != command.end() && target + 1 != command.end());
+  EXPECT_NE(target[1], "0,0,0") << "the middle drag pans the target";
   std::vector<std::string> args = command;  // "render", the scene, the options
   const auto output = std::find(args.begin(), args.end(), "-o");
   ASSERT_TRUE(output != args.end() && output + 1 != args.end()) << r.out;
@@ -408,6 +443,73 @@ TEST(GlassView, ScriptedWindowMatchesGlassRenderBitForBit) {
   EXPECT_EQ(moved, png_values(dir / "moved_render.png")) << "the printed command gives the screenshot's bits";
   EXPECT_NE(moved, png_values(dir / "home.png")) << "the camera and the view moved";
   EXPECT_EQ(png_values(dir / "window.png"), moved) << "the window shows the screenshot's bytes";
+}
+
+// A click selects a pixel: the viewer prints its history, and `trace PATH` (the j key) saves it
+// as JSON with the `glass render --trace-pixel` command that writes the same document. After the
+// view changes (the shading, the camera), the saved history is of what the window shows then.
+TEST(GlassView, AClickedPixelsHistoryIsGlassRendersTrace) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (Debian's xvfb; scripts/setup.sh installs it)";
+  const fs::path dir = out_dir() / "view_click";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "script.txt") << "click 80 45\ntrace home.json\n"
+                                       "key m\nkey m\nkey m\ndrag 25 0\ntrace moved.json\n"
+                                       "click 3 3\ntrace background.json\nquit\n";
+  const Outcome r = run_program("xvfb-run", {"-a", GLASS_CLI, "view", minimal_scene(), "--size", "160x90", "--script", "script.txt"},
+                                "view_click", dir);
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_TRUE(contains(r.out, "pixel 80,45: ")) << r.out;
+  EXPECT_TRUE(contains(r.out, "fragment 0: draw 0, triangle ")) << "the history is printed:\n" << r.out;
+  for (const char* name : {"home.json", "moved.json", "background.json"}) {
+    SCOPED_TRACE(name);
+    std::vector<std::string> args = printed_command(r.out, name);
+    ASSERT_GT(args.size(), 1u) << r.out;
+    const auto json = std::find(args.begin(), args.end(), "--trace-json");
+    ASSERT_TRUE(json != args.end() && json + 1 != args.end()) << r.out;
+    json[1] = std::string("render_") + name;
+    args.insert(args.begin() + 1, "-q");
+    const Outcome again = run_glass(args, std::string("view_click_") + name, dir);
+    ASSERT_EQ(again.code, 0) << again.err;
+    EXPECT_EQ(read_text(dir / name), read_text(dir / (std::string("render_") + name)));
+  }
+  const nlohmann::json home = nlohmann::json::parse(read_text(dir / "home.json"));
+  const nlohmann::json moved = nlohmann::json::parse(read_text(dir / "moved.json"));
+  EXPECT_GE(home["fragments"].size(), 1u) << "the cube covers pixel 80,45";
+  EXPECT_NE(home, moved) << "Gouraud shading and an orbit change the history";
+  EXPECT_EQ(nlohmann::json::parse(read_text(dir / "background.json"))["fragments"].size(), 0u) << "no triangle at 3,3";
+}
+
+// Saving the scene file reloads it; a save with an error keeps the last good scene on screen,
+// says where the error is (file:line:column, as glass render does) and keeps running.
+TEST(GlassView, ABrokenSaveKeepsTheLastGoodSceneAndSaysWhere) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (Debian's xvfb; scripts/setup.sh installs it)";
+  const fs::path dir = out_dir() / "view_reload";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string good = read_text(minimal_scene());
+  std::ofstream(dir / "scene.json") << good;
+  std::ofstream(dir / "broken.json") << "{\n  \"camera\": {\"eye\": [3, 2.5, 4]},\n  \"objects\": [\n    {\"mesh\": \"cube\",\n  ]\n}\n";
+  std::string red = good;
+  red.replace(red.find("{\"mesh\": \"cube\"}"), std::string("{\"mesh\": \"cube\"}").size(),
+              "{\"mesh\": \"cube\", \"material\": {\"diffuse\": [1, 0.1, 0.1]}}");
+  std::ofstream(dir / "red.json") << red;
+  std::ofstream(dir / "script.txt") << "screenshot before.png\ncopy broken.json scene.json\nscreenshot broken.png\n"
+                                       "copy red.json scene.json\nscreenshot red.png\nquit\n";
+  const Outcome r = run_program("xvfb-run", {"-a", GLASS_CLI, "view", "scene.json", "--size", "160x90", "--script", "script.txt"},
+                                "view_reload", dir);
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_TRUE(contains(r.err, "scene.json:5:3: JSON syntax error")) << r.err;
+  EXPECT_TRUE(contains(r.err, "kept the last good scene")) << r.err;
+  EXPECT_TRUE(contains(r.out, "reloaded scene.json")) << r.out;
+  const std::vector<glass::vec4> before = png_values(dir / "before.png");
+  EXPECT_EQ(png_values(dir / "broken.png"), before) << "the broken save left the last good scene on screen";
+  std::ofstream(dir / "scene.json") << red;  // what the viewer drew last, rendered by glass render
+  const Outcome render = run_glass({"render", "-q", "scene.json", "-o", "red_render.png", "--size", "160x90"}, "view_reload_render", dir);
+  ASSERT_EQ(render.code, 0) << render.err;
+  const std::vector<glass::vec4> after = png_values(dir / "red.png");
+  EXPECT_EQ(after, png_values(dir / "red_render.png")) << "the good save is drawn as glass render draws it";
+  EXPECT_NE(after, before);
 }
 #endif
 

@@ -1,8 +1,11 @@
 // rasterizer/texture/image: loading through OpenImageIO, and sRGB at the door.
 #include <OpenImageIO/imageio.h>
 
+#include <bit>
+#include <cmath>
 #include <cstdint>
 #include <fstream>
+#include <limits>
 #include <vector>
 
 #include "test_util.hpp"
@@ -44,6 +47,37 @@ TEST(SrgbTransfer, EncodingClampsAndMapsNanToZero) {
   EXPECT_EQ(glass::encode_srgb8(7.0f), 255);
   EXPECT_EQ(glass::encode_srgb8(std::nanf("")), 0);
   EXPECT_EQ(glass::encode_unorm8(0.5f), 128);
+}
+
+// encode_srgb8_table (save_image's and glass view's) against the formula: at every byte's edges
+// (each byte's decoded value and the rounding midpoints between bytes, 16 floats either side),
+// at every 1024th float of [0, 1], and at the special values.
+TEST(SrgbTransfer, TheTableEncodesAsTheFormulaAtEveryEdgeAndAcrossZeroToOne) {
+  const auto same = [](float x) {
+    ASSERT_EQ(glass::encode_srgb8_table(x), glass::encode_srgb8(x)) << x << " (bits " << std::bit_cast<std::uint32_t>(x) << ")";
+  };
+  for (int b = 0; b < 256; ++b)
+    for (const float centre : {glass::srgb_to_linear(float(b) / 255.0f), glass::srgb_to_linear((float(b) + 0.5f) / 255.0f)}) {
+      float below = centre, above = centre;
+      for (int i = 0; i < 16; ++i, below = std::nextafter(below, 0.0f), above = std::nextafter(above, 2.0f))
+        same(below), same(above);
+    }
+  for (std::uint32_t bits = 0; bits <= std::bit_cast<std::uint32_t>(1.0f); bits += 1024) same(std::bit_cast<float>(bits));
+  for (const float x : {0.0f, -0.0f, -1.0f, 1.0f, std::nextafter(1.0f, 0.0f), 1.5f, 7.0f, std::numeric_limits<float>::infinity(),
+                        -std::numeric_limits<float>::infinity(), std::numeric_limits<float>::denorm_min(), std::nanf("")})
+    same(x);
+}
+
+// Every float of [0, 1] (1,065,353,217 of them): the table's premise, that the formula never
+// decreases, checked by hand (12 s in Release on this machine; it passed at this commit):
+//   build/release/tests/image_test --gtest_also_run_disabled_tests --gtest_filter='*Exhaustive*'
+TEST(SrgbTransfer, DISABLED_ExhaustiveTheTableEncodesEveryFloatOfZeroToOneAsTheFormula) {
+  std::uint64_t differ = 0;
+  for (std::uint32_t bits = 0; bits <= std::bit_cast<std::uint32_t>(1.0f); ++bits) {
+    const float x = std::bit_cast<float>(bits);
+    differ += glass::encode_srgb8_table(x) != glass::encode_srgb8(x);
+  }
+  EXPECT_EQ(differ, 0u);
 }
 
 TEST(LoadImage, EightBitSrgbColourIsDecodedToLinear) {

@@ -6,6 +6,7 @@
 
 #include <glass.hpp>
 #include <scene/render.hpp>
+#include <scene/scene_file.hpp>
 #include <scene/scene_shader.hpp>
 
 #include "test_util.hpp"
@@ -199,6 +200,45 @@ TEST(Render, ObjectsDrawInOrderWithTheDepthTest) {
   EXPECT_EQ(r.image.at(48, 36), vec4(0, 1, 0, 1));
   scene.settings.depth_test = false;  // without it, the sphere drawn later covers the cube
   EXPECT_EQ(render(scene).image.at(48, 36), vec4(0.7f, 0.5f, 0.3f, 1));
+}
+
+// RenderOptions::rasterizer reaches every draw, and the scanline image is the half-space one's bits.
+TEST(Render, TheRasterizerOptionReachesEveryDrawAndChangesNoBit) {
+  const Scene scene = sphere_scene(ShadingModel::phong);
+  const RenderOptions scanline{.rasterizer = Rasterizer::scanline};
+  const auto job = detail::begin_render(scene, scanline);
+  for (std::size_t i = 0; i < job->objects.size(); ++i)
+    EXPECT_EQ(detail::object_draw_options(*job, i).rasterizer, Rasterizer::scanline);
+  EXPECT_EQ(detail::object_draw_options(*detail::begin_render(scene, {}), 0).rasterizer, Rasterizer::halfspace);
+  EXPECT_EQ(render(scene, scanline).image.pixels, render(scene).image.pixels);
+}
+
+// prepare_scene (glass view's, once per load) changes no bit: two scene files with everything
+// it prepares (an OBJ, a glTF file, photo textures, a tangent-space normal map, a height map),
+// and the showcase (textures and a normal map made in code), drawn in colour, in a view that
+// shows the tangents, and in triangle ids (which number the
+// triangles across draws), and traced; then the prepared scene's renders load and make nothing.
+TEST(Render, APreparedSceneRendersTheSameBitsWithoutPreparingAgain) {
+  for (const char* file : {"gltf_or_obj.json", "normal_mapped.json", "the showcase"}) {
+    SCOPED_TRACE(file);
+    const Scene scene = std::string(file) == "the showcase" ? showcase_scene() : load_scene(std::string(GLASS_SCENES_DIR) + "/" + file);
+    const Scene prepared = prepare_scene(scene);
+    for (const View view : {View::color, View::tangents, View::triangle_ids}) {
+      SCOPED_TRACE(view_name(view));
+      const RenderOptions options{.width = 160, .height = 90, .samples = 1, .view = view, .trace_pixel = ivec2(80, 45)};
+      const RenderResult a = render(scene, options), b = render(prepared, options);
+      EXPECT_EQ(a.image.pixels, b.image.pixels);
+      EXPECT_EQ(a.stats, b.stats);
+      EXPECT_EQ(a.trace->to_json(), b.trace->to_json());
+    }
+    const RenderResult again = render(prepared, {.width = 160, .height = 90});
+    EXPECT_EQ(again.counters.tangent_frames_generated, 0u);
+    EXPECT_EQ(again.counters.mip_levels_built, 0u);
+  }
+  const Scene with_maps = load_scene(std::string(GLASS_SCENES_DIR) + "/normal_mapped.json");
+  const RenderResult first = render(with_maps, {.width = 160, .height = 90});
+  EXPECT_GT(first.counters.tangent_frames_generated, 0u) << "the unprepared scene does make them";
+  EXPECT_GT(first.counters.mip_levels_built, 0u);
 }
 
 TEST(Render, BadOptionsAreErrorsNamingTheValue) {

@@ -217,6 +217,36 @@ std::unique_ptr<RenderJob> begin_render(const Scene& scene, const RenderOptions&
 }
 
 }  // namespace detail
+
+Scene prepare_scene(const Scene& scene) {
+  check_scene(scene);
+  Scene prepared = scene;
+  prepared.objects.clear();
+  detail::TextureCache textures;
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    detail::check_material(scene, i);
+    const SceneObject& object = scene.objects[i];
+    MaterialDesc m = object.material;
+    if (m.base_color) m.base_color->texture = textures.texture(scene, *m.base_color, ColorRole::color);
+    if (m.normal_map) {
+      m.normal_map->texture = textures.texture(scene, *m.normal_map, ColorRole::data);
+    } else if (m.height_map) {  // what begin_render binds for it: the normal map, with the height map's sampler
+      m.normal_map = TextureSlot{.path = {}, .texture = textures.normal_map_from_heights(scene, *m.height_map, m.height_strength),
+                                 .sampler = m.height_map->sampler};
+      m.height_map.reset();
+    }
+    for (std::shared_ptr<const Mesh> mesh : detail::load_meshes(scene, i)) {
+      if (m.normal_map && !detail::has_tangents(*mesh)) {  // as begin_render generates them
+        Mesh copy = *mesh;
+        generate_tangents(copy, m.tangents);
+        mesh = std::make_shared<const Mesh>(std::move(copy));
+      }
+      prepared.objects.push_back(SceneObject{.name = object.name, .mesh = mesh, .transform = object.transform, .material = m});
+    }
+  }
+  return prepared;
+}
+
 }  // namespace glass
 
 namespace glass {
@@ -246,6 +276,7 @@ DrawOptions object_draw_options(RenderJob& job, std::size_t object) {
   d.depth_test = job.scene->settings.depth_test;
   d.threads = job.threads;
   d.shading = job.options.shading;
+  d.rasterizer = job.options.rasterizer;
   if (job.trace) {
     d.trace = &*job.trace;
     d.label = job.objects[object].object->name.c_str();

@@ -32,6 +32,7 @@ struct RenderOptions {
   std::optional<int> threads{};
   View view = View::color;
   ShadingPath shading = ShadingPath::automatic;  // DrawOptions::shading: the same image either way
+  Rasterizer rasterizer = Rasterizer::halfspace;  // DrawOptions::rasterizer: the same image either way
   std::optional<ivec2> trace_pixel{};  // record that pixel's history (result.trace); in output pixels
   // Called with the fraction done (0 to 1) between draws; the command line's progress bar.
   std::function<void(double)> progress{};
@@ -68,6 +69,16 @@ RenderResult render_with(const Scene& scene, const RenderOptions& options, MakeS
 // Renders every output the scene lists (scene.outputs), each in its view. Returns the
 // colour render's result (or the first output's).
 RenderResult render_outputs(const Scene& scene, const RenderOptions& options = {});
+
+// The scene with what render() reads from files or makes before drawing made once: every mesh
+// in memory (a mesh file of several meshes becomes one object per mesh, each with the object's
+// name, transform and material), every texture loaded, each height map turned into its normal
+// map, the tangents of every object with a map generated. render() of the prepared scene gives
+// the same image, statistics and traces as of the scene, with any options; only the counters of
+// what preparing did (tangent frames, mip levels) and the variants' count (one per object) differ.
+// glass view prepares a scene once per load of its file, then renders it every frame.
+// Throws glass::Error as render() would for a file that cannot be read or a bad material.
+Scene prepare_scene(const Scene& scene);
 
 // The pieces render() and render_with() share: options checked, assets loaded, the target
 // made; then one draw per object mesh; then the resolve and the statistics.

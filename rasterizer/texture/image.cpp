@@ -5,10 +5,13 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <atomic>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <memory>
 #include <string>
 #include <system_error>
@@ -58,6 +61,59 @@ std::uint8_t encode_unorm8(float v) {
 std::uint8_t encode_srgb8(float linear) {
   if (!(linear > 0)) return 0;
   return encode_unorm8(linear_to_srgb(std::min(linear, 1.0f)));
+}
+
+namespace {
+
+// encode_srgb8 as two tables. threshold[k]: the smallest float that encodes to k + 1 (k = 0 to 254;
+// threshold[255] = infinity). Positive floats order as their bit patterns, so each is a bisection
+// over bits between 0 (encodes to 0) and 1 (to 255). first[b]: the byte of the smallest float of
+// bucket b, the floats whose bits >> kBucketShift are b. A bucket of [0, 1) spans at most 2^-9
+// (near 1), narrower than any step (the narrowest, near 0, is 1 / (255 × 12.92) = 3e-4), so at
+// most one threshold falls inside it: the byte is first[b], or first[b] + 1 from that threshold on.
+constexpr int kBucketShift = 15;
+constexpr std::uint32_t kOneBits = 0x3F800000u;  // 1.0f
+constexpr std::size_t kBuckets = (kOneBits >> kBucketShift) + 1;
+
+struct Srgb8Tables {
+  std::array<float, 256> threshold{};
+  std::array<std::uint8_t, kBuckets> first{};
+};
+
+const Srgb8Tables& srgb8_tables() {
+  static const Srgb8Tables tables = [] {
+    Srgb8Tables t;
+    for (int k = 1; k <= 255; ++k) {
+      std::uint32_t below = 0, at = kOneBits;  // encode(below) < k <= encode(at)
+      while (at - below > 1) {
+        const std::uint32_t mid = below + (at - below) / 2;
+        (encode_srgb8(std::bit_cast<float>(mid)) >= k ? at : below) = mid;
+      }
+      t.threshold[std::size_t(k - 1)] = std::bit_cast<float>(at);
+    }
+    t.threshold[255] = std::numeric_limits<float>::infinity();
+    std::size_t k = 0;  // thresholds at or below the bucket's first float
+    for (std::size_t b = 0; b < kBuckets; ++b) {
+      const float lowest = std::bit_cast<float>(std::uint32_t(b << kBucketShift));
+      while (k < 255 && t.threshold[k] <= lowest) ++k;
+      t.first[b] = std::uint8_t(k);
+      const float highest = std::bit_cast<float>(std::uint32_t(((b + 1) << kBucketShift) - 1));
+      if (k + 1 < 255 && t.threshold[k + 1] <= highest)  // two steps in one bucket: the premise broke
+        throw Error("encode_srgb8_table: two sRGB steps in one bucket; kBucketShift is too large");
+    }
+    return t;
+  }();
+  return tables;
+}
+
+}  // namespace
+
+std::uint8_t encode_srgb8_table(float linear) {
+  if (!(linear > 0)) return 0;  // also NaN
+  if (linear >= 1) return 255;
+  const Srgb8Tables& t = srgb8_tables();
+  const std::uint8_t k = t.first[std::bit_cast<std::uint32_t>(linear) >> kBucketShift];
+  return std::uint8_t(k + (linear >= t.threshold[k]));
 }
 
 namespace {
@@ -140,7 +196,7 @@ void save_image(const std::filesystem::path& path, const Image& image, ColorRole
   std::vector<std::uint8_t> bytes;
   if (eight_bit) {
     bytes.resize(n * 4);
-    const auto encode = role == ColorRole::color ? encode_srgb8 : encode_unorm8;
+    const auto encode = role == ColorRole::color ? encode_srgb8_table : encode_unorm8;
     for (std::size_t i = 0; i < n; ++i) {
       const vec4& c = image.pixels[i];
       bytes[4 * i + 0] = encode(c.r), bytes[4 * i + 1] = encode(c.g), bytes[4 * i + 2] = encode(c.b);

@@ -40,6 +40,13 @@ inline constexpr long long kMaxImageTexels = 1LL << 28;  // width × height
 float srgb_to_linear(float c);
 float linear_to_srgb(float c);
 std::uint8_t encode_srgb8(float linear);  // clamp to [0, 1], encode, round to nearest; NaN → 0
+// encode_srgb8's bits by tables instead of a pow: the smallest float that encodes to each byte
+// (found once from encode_srgb8 itself), and the byte at the start of each bucket of 2^15
+// consecutive floats; one load and one comparison. Equal to encode_srgb8 for every float
+// because encode_srgb8 never decreases: image_test's DISABLED_ exhaustive test checks every
+// float of [0, 1] (12 s, by hand); the suite checks each step's edges. save_image and glass
+// view's window encode with it.
+std::uint8_t encode_srgb8_table(float linear);
 std::uint8_t encode_unorm8(float value);  // clamp to [0, 1], round to nearest; NaN → 0 (alpha)
 
 // Loads an image with 1 to 4 channels (grey, grey+alpha, RGB, RGBA; any further channels are

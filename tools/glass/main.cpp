@@ -153,6 +153,15 @@ CLI::Validator filter_check() {
       "");
 }
 
+CLI::Validator rasterizer_check() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        if (!parse_rasterizer(s)) return in_quotes(s) + " is not a rasterizer (halfspace, scanline)";
+        return {};
+      },
+      "");
+}
+
 CLI::Validator view_check() {
   return CLI::Validator(
       [](std::string& s) -> std::string {
@@ -181,7 +190,7 @@ CLI::Validator image_path_check() {
 
 struct RenderArgs {
   std::string scene;  // empty: the showcase
-  std::string output, size, samples, threads, view, trace_pixel, trace_json, eye, target, shading, filter;
+  std::string output, size, samples, threads, view, trace_pixel, trace_json, eye, target, light, shading, filter, rasterizer;
   bool stats = false, quiet = false;
 };
 
@@ -243,6 +252,7 @@ int run_render(const RenderArgs& args) {
   glass::Scene scene = args.scene.empty() ? glass::showcase_scene() : glass::load_scene(args.scene);
   if (!args.eye.empty()) scene.camera.eye = *parse_triple(args.eye);
   if (!args.target.empty()) scene.camera.target = *parse_triple(args.target);
+  if (!args.light.empty()) move_first_light(scene, *parse_triple(args.light));
   if (!args.shading.empty()) override_shading(scene, glass::Scene(scene), *parse_shading(args.shading));
   if (!args.filter.empty()) override_filter(scene, args.filter);
   const std::string stem = args.scene.empty() ? "showcase" : fs::path(args.scene).stem().string();
@@ -263,6 +273,7 @@ int run_render(const RenderArgs& args) {
   }
   if (!args.threads.empty()) options.threads = *parse_int(args.threads);
   if (!args.view.empty()) options.view = glass::parse_view(args.view);
+  if (!args.rasterizer.empty()) options.rasterizer = *parse_rasterizer(args.rasterizer);
   const int width = options.width.value_or(scene.settings.width);
   const int height = options.height.value_or(scene.settings.height);
   const int samples = options.samples.value_or(scene.settings.samples);
@@ -388,6 +399,9 @@ int main(int argc, char** argv) {
   render->add_option("--target", args.target, "The point the camera looks at, overriding the scene's")
       ->type_name("X,Y,Z")
       ->check(triple_check());
+  render->add_option("--light", args.light, "The first point light's position, overriding the scene's")
+      ->type_name("X,Y,Z")
+      ->check(triple_check());
   render->add_option("--shading", args.shading,
                      "Draw every object with this shading model (normal_mapped: those with a map; the rest phong)")
       ->type_name("MODEL")
@@ -395,16 +409,19 @@ int main(int argc, char** argv) {
   render->add_option("--filter", args.filter, "Every texture's filter: nearest, bilinear, trilinear, anisotropic (16x)")
       ->type_name("NAME")
       ->check(filter_check());
+  render->add_option("--rasterizer", args.rasterizer, "halfspace (the default) or scanline; the image is the same")
+      ->type_name("NAME")
+      ->check(rasterizer_check());
   render->add_flag("-q,--quiet", args.quiet, "No progress bar, no 'wrote' lines");
   CLI::App* views = app.add_subcommand("views", "List the debug views (for --view)");
   ViewArgs view_args;
-  CLI::App* view = app.add_subcommand("view", "Open a window onto a scene (none: the showcase): orbit, views, screenshots");
+  CLI::App* view = app.add_subcommand("view", "Open a window onto a scene (none: the showcase): orbit, switch, click a pixel for its history");
   view->add_option("scene", view_args.scene, "Scene file (.json)")->type_name("FILE");
   std::string view_size;
   view->add_option("--size", view_size, "Window size, overriding the scene's (e.g. 960x540)")
       ->type_name("WxH")
       ->check(size_check());
-  view->add_option("--script", view_args.script, "Drive the window from FILE (drag, wheel, key, screenshot, quit)")
+  view->add_option("--script", view_args.script, "Drive the window from FILE (drag, click, wheel, key, screenshot, grab, trace, copy, quit)")
       ->type_name("FILE");
   // After the subcommands: CLI11 copies a parent's footer into subcommands added later.
   app.footer(

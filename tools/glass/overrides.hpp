@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include <error.hpp>
 #include <scene/scene.hpp>
@@ -17,6 +18,29 @@ inline constexpr std::array<glass::ShadingModel, 5> kShadingModels{glass::Shadin
                                                                     glass::ShadingModel::gouraud, glass::ShadingModel::phong,
                                                                     glass::ShadingModel::normal_mapped};
 inline constexpr std::array<std::string_view, 4> kFilters{"nearest", "bilinear", "trilinear", "anisotropic"};
+// RenderOptions::rasterizer by name, in the order glass view's key cycles them.
+inline constexpr std::array<std::pair<std::string_view, glass::Rasterizer>, 2> kRasterizers{
+    {{"halfspace", glass::Rasterizer::halfspace}, {"scanline", glass::Rasterizer::scanline}}};
+
+inline std::optional<glass::Rasterizer> parse_rasterizer(std::string_view name) {
+  for (const auto& [n, r] : kRasterizers)
+    if (name == n) return r;
+  return std::nullopt;
+}
+
+inline std::string_view rasterizer_name(glass::Rasterizer r) {
+  for (const auto& [n, value] : kRasterizers)
+    if (value == r) return n;
+  return "?";
+}
+
+// The first point light moved to `position` (glass view's right drag, glass render's --light).
+inline void move_first_light(glass::Scene& scene, const glass::vec3& position) {
+  if (scene.lights.points.empty())
+    throw glass::Error((scene.source_name.empty() ? std::string("the scene") : scene.source_name) +
+                       " has no point light to move");
+  scene.lights.points.front().position = position;
+}
 
 inline std::optional<glass::ShadingModel> parse_shading(std::string_view name) {
   for (const glass::ShadingModel m : kShadingModels)
