@@ -9,5 +9,5 @@ cmake --build --preset release --target glass_cli
 script=$(mktemp)
 trap 'rm -f "$script"' EXIT
 # The window is 960 + 420 (the panel) wide: a virtual screen larger than xvfb-run's 1280x1024.
-printf '%s\n' "click ${GLASS_VIEW_PIXEL:-624 236}" "grab_window images/readme/view_window.png" "quit" >"$script"
+printf '%s\n' "click ${GLASS_VIEW_PIXEL:-637 236}" "grab_window images/readme/view_window.png" "quit" >"$script"
 xvfb-run -a -s "-screen 0 1600x1200x24" build/release/tools/glass view --size 960x540 --script "$script"
