@@ -13,6 +13,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -443,6 +444,55 @@ TEST(GlassView, ScriptedWindowMatchesGlassRenderBitForBit) {
   EXPECT_EQ(moved, png_values(dir / "moved_render.png")) << "the printed command gives the screenshot's bits";
   EXPECT_NE(moved, png_values(dir / "home.png")) << "the camera and the view moved";
   EXPECT_EQ(png_values(dir / "window.png"), moved) << "the window shows the screenshot's bytes";
+}
+
+// The overlay's numbers (the script's `stats`: what the Frame and Statistics tabs show) after each
+// key, on the showcase: the filter key changes the texels each sample fetches (nearest 1,
+// bilinear 4), the shading key every object's shader variant, the view key the variants to the
+// debug view's, and the samples key the samples at rest.
+std::map<std::string, std::string> overlay_numbers(const fs::path& path) {
+  std::map<std::string, std::string> numbers;
+  std::istringstream in(read_text(path));
+  for (std::string line; std::getline(in, line);) {
+    const std::size_t colon = line.find(": "), space = line.rfind(' ');
+    if (line.rfind("variant ", 0) == 0 && colon != std::string::npos)
+      numbers[line.substr(0, colon)] = line.substr(colon + 2);
+    else if (space != std::string::npos)
+      numbers[line.substr(0, space)] = line.substr(space + 1);
+  }
+  return numbers;
+}
+
+TEST(GlassView, EachKeyChangesWhatItClaimsInTheOverlaysNumbers) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (Debian's xvfb; scripts/setup.sh installs it)";
+  const fs::path dir = out_dir() / "view_keys";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "script.txt") << "stats scene.txt\nkey f\nstats nearest.txt\nkey f\nstats bilinear.txt\n"
+                                       "key m\nstats unlit.txt\nkey v\nstats depth.txt\nkey n\nstats samples.txt\nquit\n";
+  const Outcome r = run_program("xvfb-run", {"-a", GLASS_CLI, "view", "--size", "160x90", "--script", "script.txt"},
+                                "view_keys", dir);
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  const auto scene = overlay_numbers(dir / "scene.txt"), nearest = overlay_numbers(dir / "nearest.txt"),
+             bilinear = overlay_numbers(dir / "bilinear.txt"), unlit = overlay_numbers(dir / "unlit.txt"),
+             depth = overlay_numbers(dir / "depth.txt"), samples = overlay_numbers(dir / "samples.txt");
+  ASSERT_EQ(scene.at("samples"), "4") << "the showcase's own samples at rest";
+  const std::uint64_t taps = std::stoull(nearest.at("texture samples"));
+  ASSERT_GT(taps, 0u);
+  EXPECT_EQ(std::stoull(nearest.at("texels fetched")), taps) << "nearest: one texel a sample";
+  EXPECT_EQ(std::stoull(bilinear.at("texels fetched")), 4 * std::stoull(bilinear.at("texture samples"))) << "bilinear: four";
+  EXPECT_GT(std::stoull(scene.at("texels fetched")), 4 * std::stoull(scene.at("texture samples"))) << "the scene's trilinear";
+  EXPECT_EQ(scene.at("variant phong sphere"), "phong+specular+point+directional");
+  int objects = 0;
+  for (const auto& [key, value] : unlit)
+    if (key.rfind("variant ", 0) == 0) {
+      ++objects;
+      EXPECT_TRUE(value == "unlit" || value == "unlit+texture") << key << ": " << value;
+      EXPECT_EQ(depth.at(key), "debug:depth") << key;
+    }
+  EXPECT_EQ(objects, 6) << "the showcase's six objects";
+  EXPECT_EQ(std::stoull(depth.at("texels fetched")), 0u) << "the depth view samples no texture";
+  EXPECT_EQ(samples.at("samples"), "16") << "n: 4 samples at rest, then 16";
 }
 
 // A click selects a pixel: the viewer prints its history, and `trace PATH` (the j key) saves it

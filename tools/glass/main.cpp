@@ -38,6 +38,7 @@
 #include "overrides.hpp"
 #include "progress.hpp"
 #include "view.hpp"
+#include "write_file.hpp"
 
 #ifndef GLASS_VERSION
 #define GLASS_VERSION "unknown"
@@ -193,31 +194,6 @@ struct RenderArgs {
   std::string output, size, samples, threads, view, trace_pixel, trace_json, eye, target, light, shading, filter, rasterizer;
   bool stats = false, quiet = false;
 };
-
-// Writes `text` to a temporary file beside `path` and renames it into place, as save_image
-// does, so a failure leaves neither a half-written file nor the temporary.
-void write_file_atomically(const fs::path& path, const std::string& text) {
-  if (path.has_parent_path()) fs::create_directories(path.parent_path());
-  fs::path tmp = path;
-  tmp += ".tmp" + std::to_string(getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    out.close();
-    if (!out) {
-      std::error_code ignored;
-      fs::remove(tmp, ignored);
-      throw glass::Error("cannot write " + in_quotes(path.string()));
-    }
-  }
-  std::error_code error;
-  fs::rename(tmp, path, error);
-  if (error) {
-    std::error_code ignored;
-    fs::remove(tmp, ignored);
-    throw glass::Error("cannot write " + in_quotes(path.string()) + ": " + error.message());
-  }
-}
 
 // "640x480, 4 samples"
 std::string image_size(const glass::Image& image, int samples) {

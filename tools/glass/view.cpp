@@ -22,6 +22,7 @@
 
 #include "overrides.hpp"
 #include "view_frame.hpp"
+#include "write_file.hpp"
 
 #ifdef GLASS_HAVE_SDL2
 #include <SDL.h>
@@ -78,7 +79,7 @@ struct ScriptLine {
 };
 
 // What a script line asks of the event loop beyond input events (SDL user events, in order).
-enum class Request { screenshot, grab, grab_window, trace };
+enum class Request { screenshot, grab, grab_window, trace, stats };
 
 std::vector<ScriptLine> read_script(const fs::path& path) {
   std::ifstream in(path);
@@ -117,7 +118,7 @@ std::vector<ScriptLine> read_script(const fs::path& path) {
       need(1, 1, "key NAME");
       if (SDL_GetKeyFromName(line.words[0].c_str()) == SDLK_UNKNOWN)
         throw glass::Error(at + "'" + line.words[0] + "' is not an SDL key name");
-    } else if (c == "screenshot" || c == "grab" || c == "grab_window" || c == "trace") {
+    } else if (c == "screenshot" || c == "grab" || c == "grab_window" || c == "trace" || c == "stats") {
       need(1, 1, (c + " PATH").c_str());
     } else if (c == "copy") {
       need(2, 2, "copy FROM TO");
@@ -125,7 +126,7 @@ std::vector<ScriptLine> read_script(const fs::path& path) {
       need(0, 0, "quit");
     } else {
       throw glass::Error(at + "unknown command '" + c +
-                         "' (drag, click, wheel, key, screenshot, grab, grab_window, trace, copy, quit)");
+                         "' (drag, click, wheel, key, screenshot, grab, grab_window, trace, stats, copy, quit)");
     }
     lines.push_back(line);
   }
@@ -175,10 +176,11 @@ void push_events(const ScriptLine& line, Uint32 window_id, Uint32 request_event,
     SDL_PushEvent(&e);
     e.type = SDL_KEYUP, e.key.state = SDL_RELEASED;
     SDL_PushEvent(&e);
-  } else if (c == "screenshot" || c == "grab" || c == "grab_window" || c == "trace") {
+  } else if (c == "screenshot" || c == "grab" || c == "grab_window" || c == "trace" || c == "stats") {
     const Request r = c == "screenshot" ? Request::screenshot
                       : c == "grab"     ? Request::grab
                       : c == "trace"    ? Request::trace
+                      : c == "stats"    ? Request::stats
                                         : Request::grab_window;
     pending.push_back({r, line.words[0]});
     e.type = request_event, e.user.windowID = window_id;
@@ -420,12 +422,7 @@ int run_view(const ViewArgs& args) {
     if (s.selection_stale) guarded([&] { select_pixel(s, s.selection->pixel); });
     if (path.empty())
       path = fs::path("out") / ("view_trace_" + std::to_string(++trace_count) + ".json");
-    if (path.has_parent_path()) fs::create_directories(path.parent_path());
-    {
-      std::ofstream out(path, std::ios::binary);
-      out << s.selection->trace.to_json();
-      if (!out) throw glass::Error("glass view: cannot write " + path.string());
-    }
+    write_file_atomically(path, s.selection->trace.to_json());
     fs::path image = path;
     image.replace_extension(".png");
     say("wrote %s: %s\n", path.string().c_str(), render_command(s, args.scene, image, path).c_str());
@@ -469,6 +466,21 @@ int run_view(const ViewArgs& args) {
     read_back(image_rect, path);
     say("wrote %s: the window's pixels\n", path.string().c_str());
   };
+  // What the overlay shows of the image at rest (the script's `stats`): the frame's samples,
+  // DrawStats, SimulationCounters and each object's shader variant, a line each.
+  const auto save_stats = [&](const fs::path& path) {
+    if (s.frame.samples != s.rest_samples) show(s.rest_samples);
+    std::string text = "samples " + std::to_string(s.frame.samples) + "\n";
+    for (const auto& [name, member] : glass::kDrawStatFields) text += std::string(name) + " " + std::to_string(s.frame.stats.*member) + "\n";
+    for (const auto& [name, member] : glass::kCounterFields) text += std::string(name) + " " + std::to_string(s.frame.counters.*member) + "\n";
+    for (std::size_t i = 0; i < s.frame.variants.size(); ++i)
+    {
+      std::string name = i < s.scene.objects.size() ? s.scene.objects[i].name : std::string();
+      text += "variant " + (name.empty() ? "object " + std::to_string(i) : name) + ": " + s.frame.variants[i] + "\n";
+    }
+    write_file_atomically(path, text);
+    say("wrote %s: the overlay's numbers\n", path.string().c_str());
+  };
   std::vector<fs::path> window_grabs;  // read back after the next frame is drawn, overlay and all
 
   // Looks at the scene file; after a save, loads it again. A file with an error keeps the last
@@ -510,6 +522,7 @@ int run_view(const ViewArgs& args) {
         if (p.request == Request::grab) grab(p.path);
         if (p.request == Request::grab_window) window_grabs.push_back(p.path);
         if (p.request == Request::trace) save_trace(p.path);
+        if (p.request == Request::stats) save_stats(p.path);
       }
       if (e.type == SDL_MOUSEBUTTONDOWN && on_image(e.button.x, e.button.y))
         pressed = e.button.button, travel = 0, mouse = {e.button.x, e.button.y};

@@ -29,7 +29,9 @@
 // pixels), `wheel N`, `key NAME` (an SDL key name: v, x, Left, Escape...), `screenshot PATH`,
 // `grab PATH` (the image part of the window at rest, read back from it, as a data PNG),
 // `grab_window PATH` (the whole window, overlay and all), `trace PATH` (the selected pixel's
-// history as JSON), `copy FROM TO` (a file copied, as an editor's save), `quit`. '#' starts a
+// history as JSON), `stats PATH` (the overlay's numbers of the image at rest: samples, DrawStats,
+// SimulationCounters, each object's shader variant, a line each), `copy FROM TO` (a file copied,
+// as an editor's save), `quit`. '#' starts a
 // comment. A script that does not quit ends the viewer after its last line.
 #pragma once
 

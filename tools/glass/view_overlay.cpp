@@ -8,6 +8,7 @@
 #include <string>
 #include <thread>
 
+#include <pipeline/options.hpp>
 #include <scene/scene.hpp>
 #include <settings.hpp>
 #include <texture/image.hpp>
@@ -64,7 +65,9 @@ void frame_tab(const ViewState& s) {
     row("rasterizer", std::string(rasterizer_name(s.rasterizer)));
     row("threads", s.threads == 1 ? "1 (the single-threaded mode)"
                                   : s.threads == 0 ? "all cores (" + std::to_string(cores) + ")" : std::to_string(s.threads));
-    row("tiles", s.threads == 1 ? "none (one thread draws in order)" : "128 x 128 pixels");
+    const int tile = glass::DrawOptions{}.tile_size;  // render() draws with the default
+    row("tiles", s.threads == 1 ? "none (one thread draws in order)"
+                                : std::to_string(tile) + " x " + std::to_string(tile) + " pixels");
     row("samples at rest", std::to_string(s.rest_samples));
     row("eye", triple(s.scene.camera.eye));
     row("target", triple(s.scene.camera.target));
