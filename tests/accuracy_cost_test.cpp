@@ -236,6 +236,48 @@ TEST(AccuracyCostPictures, TheHeatMapIsBlackWhereImagesAgreeAndBrighterWhereThey
   EXPECT_THROW(accuracy_cost::heat_map(a, glass::Image(2, 1)), glass::Error);
 }
 
+// The report's picture from its files alone (--chart-from): the same picture, but for markers
+// moved by a fraction of a pixel (report.csv keeps 4 decimals of each time, 6 digits of each
+// RMSE): under 1 % of the pixels differ, none outside the panels' plots.
+TEST_F(AccuracyCost, ThePictureRedrawnFromTheReportsFilesIsThePicture) {
+  const fs::path again = dir_->parent_path() / "redrawn";
+  fs::remove_all(again);
+  fs::create_directories(again);
+  for (const char* f : {"report.md", "report.csv"}) fs::copy_file(*dir_ / f, again / f);
+  accuracy_cost::redraw_picture(again);
+  const glass::Image a = glass::load_image(*dir_ / "tradeoff.png"), b = glass::load_image(again / "tradeoff.png");
+  ASSERT_EQ(a.width, b.width);
+  ASSERT_EQ(a.height, b.height);
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i) differ += a.pixels[i] != b.pixels[i];
+  EXPECT_LT(double(differ), 0.01 * double(a.pixels.size())) << differ << " of " << a.pixels.size();
+  for (int x = 0; x < a.width; ++x)
+    for (int y = 0; y < 96; ++y) ASSERT_EQ(a.at(x, y), b.at(x, y)) << "the title and the subtitle: " << x << "," << y;
+}
+
+// Small multiples: a panel per curve, each exactly that curve's own chart (its own axes and
+// ranges, no legend), in a grid under the title.
+TEST(AccuracyCostPictures, EachPanelOfTheSmallMultiplesIsItsCurvesOwnChart) {
+  using accuracy_cost::ChartCurve;
+  const std::vector<ChartCurve> curves{{"fast and rough", {{"a", 1, 0.2}, {"b", 2, 0.05}}},
+                                       {"slow and fine", {{"c", 1, 0.001}, {"d", 40, 0.0001}}},
+                                       {"reference at zero", {{"e", 1, 0.01}, {"f", 3, 0}}}};
+  const accuracy_cost::ChartText text{"title", "subtitle", "time", "error"};
+  const int w = 480, h = 320, gap = 12, header = 96;
+  const glass::Image sheet = accuracy_cost::tradeoff_panels(curves, text, 2, w, h);
+  ASSERT_EQ(sheet.width, 2 * (w + gap) - gap);
+  ASSERT_EQ(sheet.height, header + 2 * (h + gap));
+  for (std::size_t i = 0; i < curves.size(); ++i) {
+    const glass::Image alone = accuracy_cost::tradeoff_chart({curves[i]}, {curves[i].name, "", "time", "error"}, w, h, false);
+    const int x0 = int(i % 2) * (w + gap), y0 = header + int(i / 2) * (h + gap);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) ASSERT_EQ(sheet.at(x0 + x, y0 + y), alone.at(x, y)) << curves[i].name << " at " << x << "," << y;
+  }
+  EXPECT_NE(accuracy_cost::tradeoff_chart({curves[0]}, text, w, h, true).pixels,
+            accuracy_cost::tradeoff_chart({curves[0]}, text, w, h, false).pixels) << "the legend is drawn only when asked";
+  EXPECT_THROW(accuracy_cost::tradeoff_panels(curves, text, 0), glass::Error);
+}
+
 TEST(AccuracyCostPictures, AContactSheetHoldsEveryPanelAndRefusesMixedSizes) {
   const glass::Image red(40, 30, glm::vec4(1, 0, 0, 1)), blue(40, 30, glm::vec4(0, 0, 1, 1));
   const glass::Image sheet = accuracy_cost::contact_sheet("two", {{"red", red}, {"blue", blue}, {"red", red}}, 2);

@@ -690,6 +690,56 @@ inline Report run(const Options& o, std::ostream& log) {
   return report;
 }
 
+// The report's picture: error against time as small multiples, a panel per knob (tradeoff_panels).
+inline Image tradeoff_picture(const std::vector<ChartCurve>& curves, const std::string& measured) {
+  return tradeoff_panels(curves, {"What accuracy costs in time: error against time, a panel per knob",
+                                  measured + ". References (error 0, often far slower) are in the tables.",
+                                  "time relative to the knob's cheapest setting (1 thread, log scale)",
+                                  "RMSE against the knob's reference (sRGB, log scale)"});
+}
+
+// The picture again from a report already written (report.csv's numbers; each knob's title and
+// the measuring line from report.md, whose knob sections come in report.csv's order), so a new
+// picture does not need a new measurement: accuracy_cost --chart-from out/accuracy.
+inline void redraw_picture(const fs::path& dir) {
+  std::ifstream md_in(dir / "report.md"), csv_in(dir / "report.csv");
+  if (!md_in || !csv_in) throw glass::Error("accuracy_cost: --chart-from needs report.md and report.csv in " + dir.string());
+  std::vector<std::string> titles;
+  std::string measured = "measured earlier";
+  for (std::string line; std::getline(md_in, line);) {
+    if (line.rfind("## ", 0) == 0) titles.push_back(line.substr(3));
+    if (line.rfind("Measured ", 0) == 0 && line.find(" by ") != std::string::npos) {
+      measured = line.substr(9, line.find(" by ") - 9);
+      if (const std::size_t on = measured.find(" on "); on != std::string::npos) measured.replace(on, 4, ", ");
+      if (line.find("in its fast mode") != std::string::npos) measured += " (fast mode)";
+    }
+  }
+  std::vector<ChartCurve> curves;
+  std::vector<std::string> ids;
+  std::string line;
+  std::getline(csv_in, line);  // the header
+  for (int number = 2; std::getline(csv_in, line); ++number) {
+    // knob,"setting",reference,ms_1_thread,ms_2_threads,time_relative,rmse,...: the setting is quoted
+    const std::size_t q0 = line.find(",\""), q1 = line.find("\",", q0 + 2);
+    if (q0 == std::string::npos || q1 == std::string::npos)
+      throw glass::Error("accuracy_cost: " + (dir / "report.csv").string() + ":" + std::to_string(number) + ": not a report row");
+    const std::string id = line.substr(0, q0), setting = line.substr(q0 + 2, q1 - q0 - 2);
+    std::vector<std::string> fields;
+    std::istringstream rest(line.substr(q1 + 2));
+    for (std::string f; std::getline(rest, f, ',');) fields.push_back(f);
+    if (fields.size() < 5)
+      throw glass::Error("accuracy_cost: " + (dir / "report.csv").string() + ":" + std::to_string(number) + ": too few columns");
+    if (ids.empty() || ids.back() != id) {
+      if (ids.size() >= titles.size())
+        throw glass::Error("accuracy_cost: " + (dir / "report.md").string() + " has fewer knob sections than report.csv has knobs");
+      ids.push_back(id);
+      curves.push_back({titles[ids.size() - 1], {}});
+    }
+    if (fields[0] == "0") curves.back().points.push_back({setting, std::stod(fields[3]), std::stod(fields[4])});
+  }
+  glass::save_image(dir / "tradeoff.png", tradeoff_picture(curves, measured));
+}
+
 inline void write_report(const Report& report, const fs::path& dir) {
   fs::create_directories(dir);
   const Options& o = report.options;
@@ -739,12 +789,7 @@ inline void write_report(const Report& report, const fs::path& dir) {
   md << "\nDifference heat maps: the largest channel difference in 8-bit sRGB levels, black 0 to white 32 or more:\n\n"
      << "![heat map scale](heat_map_scale.png)\n";
   glass::save_image(dir / "heat_map_scale.png", heat_map_legend());
-  glass::save_image(dir / "tradeoff.png",
-                    tradeoff_chart(curves, {"What accuracy costs in time: error against time, per knob",
-                                            report.date + ", " + report.machine + (o.fast ? " (fast mode)" : "") +
-                                                ". References (error 0, often far slower) are in the tables.",
-                                            "time relative to the knob's cheapest setting (1 thread, log scale)",
-                                            "RMSE against the knob's reference (sRGB, log scale)"}));
+  glass::save_image(dir / "tradeoff.png", tradeoff_picture(curves, report.date + ", " + report.machine + (o.fast ? " (fast mode)" : "")));
   // The text files last, each written whole to a temporary name and renamed: no half report.
   const auto write_text = [](const fs::path& path, const std::string& text) {
     const fs::path tmp = path.string() + ".tmp";

@@ -282,8 +282,18 @@ inline std::string time_label(double t) { return number(t, "%g") + "x"; }
 // The trade-off chart: x = time relative to the knob's cheapest setting (log2), y = error
 // (log10), one curve per knob. Errors of exactly 0 (the reference itself) cannot sit on a
 // log axis; they go on a band below the lowest decade labelled "0 (reference)".
-inline glass::Image tradeoff_chart(const std::vector<ChartCurve>& curves, const ChartText& text, int width = 1600,
-                                   int height = 1000) {
+namespace chart_detail {
+
+// Display (sRGB-encoded) values to linear, once, at the end of every picture.
+inline glass::Image decoded(glass::Image image) {
+  for (glm::vec4& p : image.pixels)
+    p = glm::vec4(glass::srgb_to_linear(p.r), glass::srgb_to_linear(p.g), glass::srgb_to_linear(p.b), 1.0f);
+  return image;
+}
+
+// tradeoff_chart in display values (tradeoff_panels composes several before decoding).
+inline glass::Image tradeoff_display(const std::vector<ChartCurve>& curves, const ChartText& text, int width, int height,
+                                     bool legend) {
   namespace cd = chart_detail;
   using cd::Align;
   if (width < 480 || height < 320 || width > 8192 || height > 8192)
@@ -359,7 +369,7 @@ inline glass::Image tradeoff_chart(const std::vector<ChartCurve>& curves, const 
   int legend_text = 0;
   for (const ChartCurve& curve : curves) legend_text = std::max(legend_text, cd::text_box(curve.name, legend_size).width());
   const int sample = px(40), pad = px(12);
-  const int legend_width = curves.empty() ? 0 : std::clamp(legend_text + sample + 3 * pad, px(150), int(0.32f * float(width)));
+  const int legend_width = curves.empty() || !legend ? 0 : std::clamp(legend_text + sample + 3 * pad, px(150), int(0.32f * float(width)));
   const int left = px(16) + tick_width + px(12), right = width - (legend_width > 0 ? legend_width + px(40) : px(30));
   const int top = px(122), bottom = height - px(84);
   const int zero_band = has_zero ? px(52) : 0, log_bottom = bottom - zero_band;
@@ -422,13 +432,13 @@ inline glass::Image tradeoff_chart(const std::vector<ChartCurve>& curves, const 
   const int legend_x0 = right + px(28), legend_x1 = legend_x0 + legend_width;
   const int row = curves.empty() ? 0 : std::min(px(32), (bottom - top - 2 * pad) / int(curves.size()));
   const int legend_y1 = top + 2 * pad + row * int(curves.size());
-  if (!curves.empty()) {
+  if (!curves.empty() && legend) {
     cd::fill_rect(canvas, legend_x0, top, legend_x1, top + 1, cd::hex(0xC8C8C8));
     cd::fill_rect(canvas, legend_x0, legend_y1 - 1, legend_x1, legend_y1, cd::hex(0xC8C8C8));
     cd::fill_rect(canvas, legend_x0, top, legend_x0 + 1, legend_y1, cd::hex(0xC8C8C8));
     cd::fill_rect(canvas, legend_x1 - 1, top, legend_x1, legend_y1, cd::hex(0xC8C8C8));
   }
-  for (std::size_t c = 0; c < curves.size(); ++c) {
+  for (std::size_t c = 0; c < curves.size() && legend; ++c) {
     const cd::Style style = cd::curve_style(c, s);
     const float y = float(top + pad + row * int(c)) + float(row) / 2, x = float(legend_x0 + pad);
     cd::draw_polyline(canvas, {{x, y}, {x + float(sample), y}}, line_width, style.color, style.dash);
@@ -515,14 +525,44 @@ inline glass::Image tradeoff_chart(const std::vector<ChartCurve>& curves, const 
     cd::draw_text(buf, l.x, l.y, l.text, point_size, rgba(l.color));
   }
   const OIIO::ROI legend_clip(legend_x0, legend_x1 - pad / 2, top, legend_y1);
-  for (std::size_t c = 0; c < curves.size(); ++c)
+  for (std::size_t c = 0; c < curves.size() && legend; ++c)
     cd::draw_text(buf, legend_x0 + 2 * pad + sample, top + pad + row * int(c) + row / 2 + centre_to_baseline, curves[c].name,
                   legend_size, rgba(dark), Align::Left, cd::kFont, legend_clip);
 
-  glass::Image image = cd::from_buf(buf);
-  for (glm::vec4& p : image.pixels)
-    p = glm::vec4(glass::srgb_to_linear(p.r), glass::srgb_to_linear(p.g), glass::srgb_to_linear(p.b), 1.0f);
-  return image;
+  return cd::from_buf(buf);
+}
+
+}  // namespace chart_detail
+
+inline glass::Image tradeoff_chart(const std::vector<ChartCurve>& curves, const ChartText& text, int width = 1600,
+                                   int height = 1000, bool legend = true) {
+  return chart_detail::decoded(chart_detail::tradeoff_display(curves, text, width, height, legend));
+}
+
+// The trade-off as small multiples: one tradeoff_chart per knob (curve), each with its own axes,
+// ranges and labels, titled with the knob's name and without a legend, in a grid `columns` wide
+// under the title and subtitle. Nine curves on one plot cross and crowd; side by side each reads.
+inline glass::Image tradeoff_panels(const std::vector<ChartCurve>& curves, const ChartText& text, int columns = 3,
+                                    int panel_width = 640, int panel_height = 440) {
+  namespace cd = chart_detail;
+  if (columns < 1) throw glass::Error("tradeoff_panels: columns = " + std::to_string(columns) + ", must be >= 1");
+  const int n = int(curves.size()), cols = std::max(1, std::min(columns, n)), rows = (n + cols - 1) / cols;
+  const int gap = 12, header = 96;
+  const int width = std::max(cols * (panel_width + gap) - gap, 480), height = header + rows * (panel_height + gap);
+  glass::Image sheet(width, height, glm::vec4(1));
+  for (int i = 0; i < n; ++i) {
+    const ChartCurve& curve = curves[std::size_t(i)];
+    const glass::Image panel =
+        cd::tradeoff_display({curve}, {curve.name, "", text.x_label, text.y_label}, panel_width, panel_height, false);
+    const int x0 = (i % cols) * (panel_width + gap), y0 = header + (i / cols) * (panel_height + gap);
+    for (int y = 0; y < panel_height; ++y)
+      for (int x = 0; x < panel_width; ++x) sheet.at(x0 + x, y0 + y) = panel.at(x, y);
+  }
+  OIIO::ImageBuf buf = cd::to_buf(sheet);
+  const OIIO::ROI header_clip(0, width, 0, header);  // the text stays out of the panels
+  cd::draw_text(buf, 16, 40, text.title, 30, glm::vec4(cd::hex(0x202020), 1), cd::Align::Left, cd::kBold, header_clip);
+  cd::draw_text(buf, 16, 72, text.subtitle, 18, glm::vec4(cd::hex(0x666666), 1), cd::Align::Left, cd::kFont, header_clip);
+  return cd::decoded(cd::from_buf(buf));
 }
 
 // Panels of one size in a grid `columns` wide under a title bar, each labelled in its

@@ -2,6 +2,7 @@
 // (report.md, report.csv, tradeoff.png, and per knob its images, difference heat maps and a
 // contact sheet):
 //   accuracy_cost [out-dir] [--fast] [--runs N] [--size WxH]
+//   accuracy_cost --chart-from out/accuracy    tradeoff.png again from report.csv and report.md
 // --fast is the test suite's mode (small images, lesson 7's mesh small, one run, no warm-up).
 // The whole report is rewritten each run; bash scripts/accuracy_cost.sh builds and runs it.
 #include <sys/utsname.h>
@@ -74,11 +75,15 @@ int main(int argc, char** argv) try {
       if (x == std::string::npos) throw glass::Error("--size must be WxH, got '" + size + "'");
       options.width = whole_number("--size's width", size.substr(0, x).c_str());
       options.height = whole_number("--size's height", size.substr(x + 1).c_str());
+    } else if (arg == "--chart-from" && i + 1 < argc) {  // the picture again from a written report
+      accuracy_cost::redraw_picture(argv[++i]);
+      std::cout << "wrote " << (std::filesystem::path(argv[i]) / "tradeoff.png").string() << " from its report\n";
+      return 0;
     } else if (!arg.empty() && arg[0] != '-' && !out_given) {
       out = arg;
       out_given = true;
     } else {
-      throw glass::Error("unknown argument '" + arg + "' (usage: accuracy_cost [out-dir] [--fast] [--runs N] [--size WxH])");
+      throw glass::Error("unknown argument '" + arg + "' (usage: accuracy_cost [out-dir] [--fast] [--runs N] [--size WxH], or --chart-from DIR)");
     }
   }
   std::cout << "accuracy_cost: every knob at 1 and 2 threads, " << options.runs << " timed runs after " << options.warmup
