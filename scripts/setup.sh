@@ -7,7 +7,8 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 packages=(g++ cmake make pkg-config libglm-dev libopenimageio-dev libgtest-dev libbenchmark-dev libtinyobjloader-dev libtinygltf-dev libmeshoptimizer-dev nlohmann-json3-dev libcli11-dev gdb
           fonts-dejavu-core clang libclang-rt-14-dev
           libegl-dev libopengl-dev libgl1-mesa-dri libegl-mesa0  # Mesa's llvmpipe, for benchmarks/llvmpipe_compare
-          libsdl2-dev libimgui-dev xvfb xauth)  # glass view's window (tools/glass/view.hpp), and a virtual display for its test
+          libsdl2-dev libimgui-dev xvfb xauth  # glass view's window (tools/glass/view.hpp), and a virtual display for its test
+          mkdocs)  # the documentation site (docs/, mkdocs.yml), built --strict by the test suite
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -57,3 +57,4 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gdb.cmake)
   include(gdb.cmake)  # gdb_test's subject program, built for the debugger
 endif()
+include(docs.cmake)  # Docs.*: the documentation site, built by mkdocs --strict
