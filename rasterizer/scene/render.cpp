@@ -160,6 +160,41 @@ void check_material(const Scene& scene, std::size_t i) {
                 shading_model_name(m.shading) + ")");
 }
 
+// One object's assets as render() draws them, loaded through `textures`: its meshes, with
+// tangents generated where its normal map uses them (or `tangents_for_view`, a view that shows
+// tangents, and it has a map), its base colour, and its normal map (a height map's, converted)
+// with the sampler that samples it. begin_render and prepare_scene both load with it.
+struct ObjectAssets {
+  std::vector<std::shared_ptr<const Mesh>> meshes{};
+  std::shared_ptr<const Texture> base_color{}, normal_map{};
+  SamplerState normal_sampler{};
+};
+
+ObjectAssets load_object(const Scene& scene, std::size_t i, TextureCache& textures, bool tangents_for_view) {
+  check_material(scene, i);
+  const MaterialDesc& m = scene.objects[i].material;
+  ObjectAssets a;
+  a.meshes = load_meshes(scene, i);
+  if (m.base_color) a.base_color = textures.texture(scene, *m.base_color, ColorRole::color);
+  if (m.normal_map) {
+    a.normal_map = textures.texture(scene, *m.normal_map, ColorRole::data);
+    a.normal_sampler = m.normal_map->sampler;
+  } else if (m.height_map) {
+    a.normal_map = textures.normal_map_from_heights(scene, *m.height_map, m.height_strength);
+    a.normal_sampler = m.height_map->sampler;
+  }
+  // Tangents only where a normal map will use them (or a tangent view shows them).
+  if (m.shading == ShadingModel::normal_mapped || (tangents_for_view && a.normal_map)) {
+    for (auto& mesh : a.meshes) {
+      if (has_tangents(*mesh)) continue;
+      Mesh copy = *mesh;
+      generate_tangents(copy, m.tangents);
+      mesh = std::make_shared<const Mesh>(std::move(copy));
+    }
+  }
+  return a;
+}
+
 }  // namespace
 
 std::unique_ptr<RenderJob> begin_render(const Scene& scene, const RenderOptions& options) {
@@ -180,27 +215,12 @@ std::unique_ptr<RenderJob> begin_render(const Scene& scene, const RenderOptions&
   const bool view_needs_tangents =
       options.view == View::tangents || options.view == View::bitangents || options.view == View::handedness;
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-    check_material(scene, i);
-    const MaterialDesc& m = scene.objects[i].material;
+    ObjectAssets a = load_object(scene, i, textures, view_needs_tangents);
     PreparedObject o;
     o.object = &scene.objects[i];
-    o.meshes = load_meshes(scene, i);
-    if (m.base_color)
-      o.base_color = Sampler2D{textures.texture(scene, *m.base_color, ColorRole::color).get(), m.base_color->sampler};
-    if (m.normal_map)
-      o.normal_map = Sampler2D{textures.texture(scene, *m.normal_map, ColorRole::data).get(), m.normal_map->sampler};
-    else if (m.height_map)
-      o.normal_map = Sampler2D{textures.normal_map_from_heights(scene, *m.height_map, m.height_strength).get(),
-                               m.height_map->sampler};
-    // Tangents only where a normal map will use them (or a tangent view shows them).
-    if (m.shading == ShadingModel::normal_mapped || (view_needs_tangents && o.normal_map)) {
-      for (auto& mesh : o.meshes) {
-        if (has_tangents(*mesh)) continue;
-        Mesh copy = *mesh;
-        generate_tangents(copy, m.tangents);
-        mesh = std::make_shared<const Mesh>(std::move(copy));
-      }
-    }
+    o.meshes = std::move(a.meshes);
+    if (a.base_color) o.base_color = Sampler2D{a.base_color.get(), scene.objects[i].material.base_color->sampler};
+    if (a.normal_map) o.normal_map = Sampler2D{a.normal_map.get(), a.normal_sampler};
     job->draws_total += o.meshes.size();
     job->objects.push_back(std::move(o));
   }
@@ -224,25 +244,17 @@ Scene prepare_scene(const Scene& scene) {
   prepared.objects.clear();
   detail::TextureCache textures;
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-    detail::check_material(scene, i);
+    // Tangents for every object with a map: the shading it has (check_material), or a tangent view.
+    const detail::ObjectAssets a = detail::load_object(scene, i, textures, true);
     const SceneObject& object = scene.objects[i];
     MaterialDesc m = object.material;
-    if (m.base_color) m.base_color->texture = textures.texture(scene, *m.base_color, ColorRole::color);
-    if (m.normal_map) {
-      m.normal_map->texture = textures.texture(scene, *m.normal_map, ColorRole::data);
-    } else if (m.height_map) {  // what begin_render binds for it: the normal map, with the height map's sampler
-      m.normal_map = TextureSlot{.path = {}, .texture = textures.normal_map_from_heights(scene, *m.height_map, m.height_strength),
-                                 .sampler = m.height_map->sampler};
+    if (a.base_color) m.base_color->texture = a.base_color;
+    if (a.normal_map) {  // a height map's too: the normal map begin_render binds, with its sampler
+      m.normal_map = TextureSlot{.path = {}, .texture = a.normal_map, .sampler = a.normal_sampler};
       m.height_map.reset();
     }
-    for (std::shared_ptr<const Mesh> mesh : detail::load_meshes(scene, i)) {
-      if (m.normal_map && !detail::has_tangents(*mesh)) {  // as begin_render generates them
-        Mesh copy = *mesh;
-        generate_tangents(copy, m.tangents);
-        mesh = std::make_shared<const Mesh>(std::move(copy));
-      }
+    for (const std::shared_ptr<const Mesh>& mesh : a.meshes)
       prepared.objects.push_back(SceneObject{.name = object.name, .mesh = mesh, .transform = object.transform, .material = m});
-    }
   }
   return prepared;
 }
