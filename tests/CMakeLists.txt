@@ -58,3 +58,6 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gdb.cmake)
   include(gdb.cmake)  # gdb_test's subject program, built for the debugger
 endif()
 include(docs.cmake)  # Docs.*: the documentation site, built by mkdocs --strict
+if(GLASS_BUILD_COURSE)
+  include(course.cmake)  # Course.*: each assignment's grader against the stub, the reference and a wrong solution
+endif()

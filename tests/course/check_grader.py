@@ -1,0 +1,70 @@
+#!/usr/bin/env python3
+"""Runs one grader and checks its verdict (tests/course.cmake): the student's stub must fail every
+check, each with its first failing input; the reference solution must get full marks; a wrong
+solution must lose exactly the checks its bug breaks. Both outputs are checked: the text report
+and Gradescope's results.json.
+
+  check_grader.py GRADER WORKDIR stub|reference|wrong [CHECK ...]   (the checks `wrong` loses)
+"""
+import json
+import os
+import shutil
+import subprocess
+import sys
+
+
+def main():
+    grader, work, mode, expected_lost = sys.argv[1], sys.argv[2], sys.argv[3], set(sys.argv[4:])
+    shutil.rmtree(work, ignore_errors=True)
+    os.makedirs(work)
+    results = os.path.join(work, "results.json")
+    run = subprocess.run([grader, "--json", results, "--out", os.path.join(work, "out")],
+                         capture_output=True, text=True, timeout=600)
+    print(run.stdout, end="")
+    print(run.stderr, end="", file=sys.stderr)
+    with open(results) as f:
+        doc = json.load(f)
+    tests = doc["tests"]
+    names = [t["name"] for t in tests]
+    lost = {t["name"] for t in tests if t["status"] == "failed"}
+    problems = []
+    if not tests:
+        problems.append("results.json lists no checks")
+    if abs(doc["score"] - sum(t["score"] for t in tests)) > 1e-9:
+        problems.append("the score is not the sum of the checks' scores")
+    for t in tests:  # partial credit per check: all of its points or none
+        if t["score"] != (t["max_score"] if t["status"] == "passed" else 0):
+            problems.append(f"check {t['name']}: score {t['score']} of {t['max_score']} with status {t['status']}")
+        line = ("PASS" if t["status"] == "passed" else "FAIL")
+        if not any(l.startswith(line) and l.rstrip().endswith(" " + t["name"]) for l in run.stdout.splitlines()):
+            problems.append(f"the text report has no '{line} ... {t['name']}' line")
+    max_score = sum(t["max_score"] for t in tests)
+    if f"Score: {doc['score']:g}/{max_score:g}" not in run.stdout:
+        problems.append("the text report's score line differs from results.json")
+
+    if mode == "reference":
+        if lost:
+            problems.append(f"the reference solution lost {sorted(lost)}")
+        if run.returncode != 0:
+            problems.append(f"full marks should exit 0, not {run.returncode}")
+    else:
+        want = set(names) if mode == "stub" else expected_lost
+        if unknown := expected_lost - set(names):
+            problems.append(f"no such checks: {sorted(unknown)}")
+        if lost != want:
+            problems.append(f"the {mode} solution lost {sorted(lost)}; it should lose {sorted(want)}")
+        if run.returncode != 1:
+            problems.append(f"a failing hand-in should exit 1, not {run.returncode}")
+        for t in tests:  # each failure says what differs, and where to look
+            if t["status"] == "failed" and not ("the first" in t["output"] and "Glass" in t["output"]):
+                problems.append(f"check {t['name']}'s failure does not name its first failing case: {t['output']}")
+            if t["status"] == "failed" and "_difference.png" in t["output"]:
+                picture = t["output"].split("(see ")[1].split(")")[0]
+                if not os.path.exists(picture):
+                    problems.append(f"check {t['name']} names {picture}, which was not written")
+    for p in problems:
+        print("check_grader: " + p, file=sys.stderr)
+    sys.exit(1 if problems else 0)
+
+
+main()
