@@ -3,7 +3,7 @@
 # first failing case; the reference solution (tests/course/NN_solution.cpp, outside the student's
 # folder) must get full marks; the same file compiled with COURSE_WRONG, one deliberate bug, must
 # lose exactly the checks listed here. tests/course/check_grader.py reads the text report and
-# Gradescope's results.json.
+# Gradescope's results.json, and checks that the pictures in each handout are the grader's.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(COURSE_WRONG_LOSES_01_coverage ties slivers shared_edges)  # ties inside on every edge
 set(COURSE_WRONG_LOSES_02_perspective perspective_weights floor_picture)  # affine: λ used as it is
@@ -24,7 +24,8 @@ foreach(a IN LISTS COURSE_ASSIGNMENTS)
   set(check ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/course/check_grader.py)
   set(work ${CMAKE_CURRENT_BINARY_DIR}/course_${a})
   add_test(NAME Course.${a}.TheStubFailsEveryCheck COMMAND ${check} $<TARGET_FILE:grade_${a}> ${work}/stub stub)
-  add_test(NAME Course.${a}.TheReferenceGetsFullMarks COMMAND ${check} $<TARGET_FILE:grade_${a}_reference> ${work}/reference reference)
+  add_test(NAME Course.${a}.TheReferenceGetsFullMarks COMMAND ${check} $<TARGET_FILE:grade_${a}_reference> ${work}/reference reference
+                   --pictures ${PROJECT_SOURCE_DIR}/course/${a})
   add_test(NAME Course.${a}.TheWrongSolutionLosesExactlyItsChecks
            COMMAND ${check} $<TARGET_FILE:grade_${a}_wrong> ${work}/wrong wrong ${COURSE_WRONG_LOSES_${a}})
 endforeach()

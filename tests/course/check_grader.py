@@ -5,6 +5,8 @@ solution must lose exactly the checks its bug breaks. Both outputs are checked: 
 and Gradescope's results.json.
 
   check_grader.py GRADER WORKDIR stub|reference|wrong [CHECK ...]   (the checks `wrong` loses)
+  check_grader.py GRADER WORKDIR reference --pictures DIR           (DIR/<check>.png: the handout's
+                                                                      pictures, byte for byte the grader's)
 """
 import json
 import os
@@ -14,7 +16,9 @@ import sys
 
 
 def main():
-    grader, work, mode, expected_lost = sys.argv[1], sys.argv[2], sys.argv[3], set(sys.argv[4:])
+    grader, work, mode, rest = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4:]
+    pictures = rest[rest.index("--pictures") + 1] if "--pictures" in rest else None
+    expected_lost = set(rest) - {"--pictures", pictures}
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
     results = os.path.join(work, "results.json")
@@ -47,6 +51,16 @@ def main():
             problems.append(f"the reference solution lost {sorted(lost)}")
         if run.returncode != 0:
             problems.append(f"full marks should exit 0, not {run.returncode}")
+        out = os.path.join(work, "out")
+        for name in sorted(os.listdir(out)) if pictures and os.path.isdir(out) else []:
+            if not name.endswith("_expected.png"):
+                continue
+            handout = os.path.join(pictures, name[: -len("_expected.png")] + ".png")
+            with open(os.path.join(out, name), "rb") as a:
+                made = a.read()
+            if not os.path.exists(handout) or open(handout, "rb").read() != made:
+                problems.append(f"{handout} is not the picture the grader expects ({os.path.join(out, name)}); "
+                                "if the grader's scene changed on purpose, copy it there")
     else:
         want = set(names) if mode == "stub" else expected_lost
         if unknown := expected_lost - set(names):
@@ -56,7 +70,8 @@ def main():
         if run.returncode != 1:
             problems.append(f"a failing hand-in should exit 1, not {run.returncode}")
         for t in tests:  # each failure says what differs, and where to look
-            if t["status"] == "failed" and not ("the first" in t["output"] and "Glass" in t["output"]):
+            if t["status"] == "failed" and not (("the first" in t["output"] or "returned" in t["output"])
+                                                and "Glass" in t["output"]):
                 problems.append(f"check {t['name']}'s failure does not name its first failing case: {t['output']}")
             if t["status"] == "failed" and "_difference.png" in t["output"]:
                 picture = t["output"].split("(see ")[1].split(")")[0]
