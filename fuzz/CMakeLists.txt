@@ -1,7 +1,7 @@
 # libFuzzer targets (clang only): obj_fuzzer, gltf_fuzzer, rasterizer_fuzzer. Configure with
 # the "asan" preset (cmake --preset asan), which builds the whole glass library (and the tests)
 # with -fsanitize=fuzzer-no-link,address,undefined; each fuzzer links -fsanitize=fuzzer for
-# libFuzzer's main. scripts/fuzz.sh builds and runs them; README.md says how.
+# libFuzzer's main. scripts/fuzz.sh builds and runs them; fuzz/README.md says how.
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "GLASS_BUILD_FUZZERS needs clang with libFuzzer (Debian: clang, libclang-rt-14-dev), "
                       "not ${CMAKE_CXX_COMPILER_ID}: configure with `cmake --preset asan`")

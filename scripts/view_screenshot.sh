@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The README's picture of glass view's window: the showcase at 960x540, a pixel of the Phong
+# The picture of glass view's window in docs/glass-view.md: the showcase at 960x540, a pixel of the Phong
 # sphere's highlight clicked, the Pixel tab with its magnifier and history beside the image, read
 # back from the window under Xvfb (the script's `grab_window`, tools/glass/view.hpp).
 #   bash scripts/view_screenshot.sh      (after scripts/setup.sh; writes docs/images/view_window.png)

@@ -1,4 +1,4 @@
-// Bad input, one row of the README's table per test: for every loader (OBJ, glTF, images),
+// Bad input, one row of docs/bad-input.md's table per test: for every loader (OBJ, glTF, images),
 // every writer (save_image, RenderTarget::save), the RenderTarget constructor and the
 // examples' command lines, what a user gets from a missing, empty, truncated, mistyped,
 // out-of-range, absurdly sized or non-UTF-8 input. What must hold for each: a glass::Error
@@ -70,7 +70,7 @@ std::string read_bytes(const fs::path& p) {
 
 // The message of the glass::Error `f` throws; "(no error)" if it throws none. Any other
 // exception propagates and fails the test. GLASS_PRINT_ERRORS=1 prints each message (to
-// refresh the README's table from what the user really reads).
+// refresh docs/bad-input.md's table from what the user really reads).
 std::string error_of(const std::function<void()>& f) {
   std::string message = "(no error)";
   try {
@@ -692,7 +692,7 @@ TEST(BadInputExamples, AnOutputFileThatIsADirectoryExitsNonZeroAndLeavesNoFile) 
 }
 
 // lod_normal_map's resolution argument, out of range or not a number: exit 1 with a message,
-// no crash, nothing written. (The range error names the value; see the README table for
+// no crash, nothing written. (The range error names the value; see docs/bad-input.md's table for
 // what "abc" gives.)
 TEST(BadInputExamples, LodNormalMapRefusesABadResolution) {
   if (!fs::exists(example("lod_normal_map"))) GTEST_SKIP() << "lod_normal_map not built";

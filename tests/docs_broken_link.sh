@@ -6,7 +6,7 @@ set -eu
 mkdocs=$1 source=$2 work=$3
 rm -rf "$work"
 mkdir -p "$work"
-cp -r "$source/docs" "$work/docs"
+cp -rL "$source/docs" "$work/docs"  # -L: docs/images/* and docs/course are symlinks
 printf '\n[a page that is not there](no-such-page.md)\n' >>"$work/docs/index.md"
 sed "s|^docs_dir: .*|docs_dir: $work/docs|" "$source/mkdocs.yml" >"$work/mkdocs.yml"
 if "$mkdocs" build --strict -f "$work/mkdocs.yml" -d "$work/site" >"$work/log" 2>&1; then

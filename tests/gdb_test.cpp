@@ -1,4 +1,4 @@
-// Stepping through a pixel in gdb (README): GLASS_BREAK_AT=X,Y stops lesson 1, compiled -O0 -g
+// Stepping through a pixel in gdb (docs/debugging.md): GLASS_BREAK_AT=X,Y stops lesson 1, compiled -O0 -g
 // as gdb_subject (tests/gdb.cmake), just before its fragment shader runs for pixel (X, Y); gdb,
 // in batch mode with tools/gdb/glass_printers.py, prints that fragment's pixel and varying. The
 // varying must be the one the same scene's fragment at that pixel gets when drawn here, in
@@ -122,7 +122,7 @@ TEST(Gdb, PrettyPrintersFormatGlmAndGlassTypes) {
   EXPECT_NE(r.output.find("triangles_culled = 0"), std::string::npos) << r.output;
 }
 
-// README's recipe: GLASS_BREAK_AT stops the program (SIGTRAP) just before the shader call;
+// docs/debugging.md's recipe: GLASS_BREAK_AT stops the program (SIGTRAP) just before the shader call;
 // glass-fragment selects the caller's frame, glass-shader runs on into HelloTextureShader::fragment
 // for that same pixel, where the shader's argument `f` is printed.
 // Under clang's AddressSanitizer (scripts/asan.sh's build) gdb's breakpoint on

@@ -109,7 +109,7 @@ class Sweep {
     n_ = 0;
   }
 
-  // Assert the bounds, print the worst case (for the README) and record it in the XML.
+  // Assert the bounds, print the worst case (for docs/pipeline.md) and record it in the XML.
   void report(bool binary) {
     flush();
     char line[512];

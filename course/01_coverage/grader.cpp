@@ -75,21 +75,25 @@ Triangle random_triangle(course::Random& rng, int size, bool on_lattice) {
   }
 }
 
-// The number of triangles covering each pixel, as a picture scaled up `zoom` times:
-// black for none, grey for one, red for two or more.
+// Which triangles cover each pixel, as a picture scaled up `zoom` times with a pixel's margin:
+// the covering triangle's colour (a palette by its index), black for none, red for two or more.
 template <class Covers>
 glass::Image coverage_picture(const std::vector<Triangle>& triangles, int width, int height, int zoom, Covers&& covers) {
-  std::vector<int> count(std::size_t(width * height), 0);
-  for (const Triangle& t : triangles)
-    for (int y = 0; y < height; ++y)
-      for (int x = 0; x < width; ++x) count[std::size_t(y * width + x)] += covers(t, x, y);
-  glass::Image image(width * zoom, height * zoom);
-  for (int y = 0; y < height * zoom; ++y)
-    for (int x = 0; x < width * zoom; ++x) {
-      const int n = count[std::size_t((y / zoom) * width + x / zoom)];
-      const bool grid = x % zoom == 0 || y % zoom == 0;
-      glm::vec4 c = n == 0 ? glm::vec4(0, 0, 0, 1) : n == 1 ? glm::vec4(0.45f, 0.45f, 0.5f, 1) : glm::vec4(1, 0, 0, 1);
-      if (grid) c = glm::vec4(glm::vec3(c) * 0.6f + 0.05f, 1);
+  const int w = width + 2, h = height + 2;  // pixel (x, y) of the picture is pixel (x − 1, y − 1)
+  std::vector<int> count(std::size_t(w * h), 0), owner(std::size_t(w * h), -1);
+  for (std::size_t k = 0; k < triangles.size(); ++k)
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x)
+        if (covers(triangles[k], x - 1, y - 1)) ++count[std::size_t(y * w + x)], owner[std::size_t(y * w + x)] = int(k);
+  glass::Image image(w * zoom, h * zoom);
+  for (int y = 0; y < h * zoom; ++y)
+    for (int x = 0; x < w * zoom; ++x) {
+      const std::size_t i = std::size_t((y / zoom) * w + x / zoom);
+      const int k = owner[i];
+      const glm::vec4 palette(0.25f + 0.5f * float(k * 37 % 11) / 10, 0.25f + 0.5f * float(k * 53 % 7) / 6,
+                              0.3f + 0.5f * float(k * 29 % 5) / 4, 1);
+      glm::vec4 c = count[i] == 0 ? glm::vec4(0, 0, 0, 1) : count[i] == 1 ? palette : glm::vec4(1, 0, 0, 1);
+      if (x % zoom == 0 || y % zoom == 0) c = glm::vec4(glm::vec3(c) * 0.7f + 0.03f, 1);  // the pixel grid
       image.at(x, y) = c;
     }
   return image;

@@ -1,6 +1,6 @@
 // Stopping in a debugger at one pixel. Run a program with GLASS_BREAK_AT=X,Y and Glass raises
 // SIGTRAP just before the fragment shader runs for pixel (X, Y): under gdb it stops there,
-// two `up`s from process_fragment, the shader's caller (or `glass-fragment`, tools/gdb/glass_printers.py) (README: "Stepping through a pixel in gdb").
+// two `up`s from process_fragment, the shader's caller (or `glass-fragment`, tools/gdb/glass_printers.py) (docs/debugging.md: "Stepping through a pixel in gdb").
 // Without the variable the check is one load and compare per fragment.
 #pragma once
 

@@ -8,7 +8,7 @@
 #   (gdb) glass-shader      # run on into the shader's fragment() for this pixel: the shader's first line
 #
 # GLASS_BREAK_AT=X,Y makes Glass stop just before the fragment shader runs for pixel (X, Y)
-# (rasterizer/pipeline/debug_break.hpp); README.md, "Stepping through a pixel in gdb".
+# (rasterizer/pipeline/debug_break.hpp); docs/debugging.md, "Stepping through a pixel in gdb".
 #
 # Numbers are printed as gdb prints them (a float with up to 9 significant digits, which reads
 # back to the same float), so what you see is exactly what the pipeline holds.
