@@ -8,7 +8,8 @@ packages=(g++ cmake make pkg-config libglm-dev libopenimageio-dev libgtest-dev l
           fonts-dejavu-core clang libclang-rt-14-dev
           libegl-dev libopengl-dev libgl1-mesa-dri libegl-mesa0  # Mesa's llvmpipe, for benchmarks/llvmpipe_compare
           libsdl2-dev libimgui-dev xvfb xauth  # glass view's window (tools/glass/view.hpp), and a virtual display for its test
-          mkdocs)  # the documentation site (docs/, mkdocs.yml), built --strict by the test suite
+          mkdocs  # the documentation site (docs/, mkdocs.yml), built --strict by the test suite
+          python3)  # course/grade.sh and the suite's checks of the course kit's graders (tests/course/)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

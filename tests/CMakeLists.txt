@@ -61,3 +61,4 @@ include(docs.cmake)  # Docs.*: the documentation site, built by mkdocs --strict
 if(GLASS_BUILD_COURSE)
   include(course.cmake)  # Course.*: each assignment's grader against the stub, the reference and a wrong solution
 endif()
+include(readme.cmake)  # Readme.*: the README's shader compiles and draws
