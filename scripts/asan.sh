@@ -15,11 +15,27 @@ cd build/asan/tests  # where ctest runs them
 programs=()
 for p in ./*_test; do [ -x "$p" ] && programs+=("$p"); done
 echo "asan: ${#programs[@]} test programs"
+# The jobs, longest first, so that two at a time finish together: under ASan wide_fragment_test
+# took 177 to 372 s (two runs) and tiles_test 94 s, the next 35 s or less (2026-12-18, one at a time, this
+# 2-core machine); in alphabetical order the longest started last and ran alone for minutes.
+# wide_fragment_test runs as two gtest shards (GTEST_TOTAL_SHARDS): its hard-case scene test alone
+# took 163 s of it, and the shards let its other tests run beside that one.
+slow=(wide_fragment_test:2 tiles_test:1 rasterize_scanline_test:1 property_test:1 texture_filtering_test:1)
+jobs=()
+for s in "${slow[@]}"; do
+  name=${s%%:*} shards=${s##*:}
+  [ -x "./$name" ] || continue
+  for ((i = 0; i < shards; ++i)); do jobs+=("./$name $i $shards"); done
+done
+for p in "${programs[@]}"; do
+  case " ${slow[*]} " in *" ${p#./}:"*) ;; *) jobs+=("$p 0 1") ;; esac
+done
 log=$(mktemp -d)
 trap 'rm -rf "$log"' EXIT
-# Two at a time; each program's output kept, and printed only if it fails.
-printf '%s\n' "${programs[@]}" | xargs -P 2 -I{} sh -c \
-  '"$1" --gtest_brief=1 >"$2/$(basename "$1").log" 2>&1 || { echo "asan: $1 FAILED"; cat "$2/$(basename "$1").log"; exit 255; }' \
-  sh {} "$log" || { echo "asan: a test program failed under the sanitizers" >&2; exit 1; }
+# Two at a time; each job's output kept, and printed only if it fails.
+printf '%s\n' "${jobs[@]}" | xargs -P 2 -L 1 sh -c \
+  'GTEST_SHARD_INDEX=$2 GTEST_TOTAL_SHARDS=$3 "$1" --gtest_brief=1 >"$0/$(basename "$1").$2.log" 2>&1 ||
+   { echo "asan: $1 (shard $2 of $3) FAILED"; cat "$0/$(basename "$1").$2.log"; exit 255; }' \
+  "$log" || { echo "asan: a test program failed under the sanitizers" >&2; exit 1; }
 tests=$(cat "$log"/*.log | grep -o '\[  PASSED  \] [0-9]* test' | awk '{s += $4} END {print s}')
 echo "asan: ${#programs[@]} programs, $tests tests passed under ASan + UBSan, no sanitizer report"
