@@ -51,6 +51,8 @@ add_library(glass
   rasterizer/scene/render_variants_normal_mapped.cpp
   rasterizer/scene/render_variants_phong.cpp
   rasterizer/scene/render_variants_unlit.cpp
+  rasterizer/scene/render_variants_pbr.cpp
+  rasterizer/scene/file_materials.cpp
   rasterizer/scene/scene.cpp
   rasterizer/settings.cpp
   rasterizer/scene/scene_file.cpp

@@ -66,7 +66,7 @@ layout(location = 3) in vec4 a_tangent;
 #if defined(GOURAUD_TEXTURED)
 out vec3 v_diffuse_light;
 out vec2 v_uv;
-#elif defined(PHONG_TEXTURED) || defined(PHONG) || defined(STUDENT)
+#elif defined(PHONG_TEXTURED) || defined(PHONG) || defined(STUDENT) || defined(PBR)
 out vec3 v_world_position;
 out vec3 v_normal;
 out vec2 v_uv;
@@ -96,7 +96,7 @@ void main() {
   if (d > 0.0) diffuse += u_light_color * attenuation(d) * lambert(n, safe_normalize(to_light, vec3(0, 0, 1)));
   v_diffuse_light = diffuse;
   v_uv = a_uv;
-#elif defined(PHONG_TEXTURED) || defined(PHONG) || defined(STUDENT)
+#elif defined(PHONG_TEXTURED) || defined(PHONG) || defined(STUDENT) || defined(PBR)
   v_world_position = vec3(world);
   v_normal = u_normals * a_normal;
   v_uv = a_uv;
@@ -117,10 +117,60 @@ out vec4 o_color;
 #if defined(GOURAUD_TEXTURED)
 in vec3 v_diffuse_light;
 in vec2 v_uv;
-#elif defined(PHONG_TEXTURED) || defined(PHONG) || defined(STUDENT)
+#elif defined(PHONG_TEXTURED) || defined(PHONG) || defined(STUDENT) || defined(PBR)
 in vec3 v_world_position;
 in vec3 v_normal;
 in vec2 v_uv;
+#if defined(PBR)
+// shading/pbr.hpp, operation for operation: glTF's Appendix B with one point light, no textures
+// (emissive 0, occlusion 1).
+uniform float u_metallic, u_roughness;
+const float kPi = 3.14159265358979323846;
+float ggx_distribution(float n_dot_h, float alpha) {
+  float a2 = alpha * alpha;
+  if (!(n_dot_h > 0.0) || !(a2 > 0.0)) return 0.0;
+  float d = n_dot_h * n_dot_h * (a2 - 1.0) + 1.0;
+  return a2 / (kPi * d * d);
+}
+float smith_visibility(float n_dot_l, float n_dot_v, float alpha) {
+  float a2 = alpha * alpha, nl = abs(n_dot_l), nv = abs(n_dot_v);
+  float masking = nl + sqrt(a2 + (1.0 - a2) * nl * nl);
+  float shadowing = nv + sqrt(a2 + (1.0 - a2) * nv * nv);
+  return 1.0 / (masking * shadowing);
+}
+vec3 schlick_fresnel(vec3 f0, float v_dot_h) {
+  float g = 1.0 - min(abs(v_dot_h), 1.0);
+  float w = g * g * g * g * g;
+  return f0 + (vec3(1.0) - f0) * w;
+}
+vec3 pbr_brdf(vec3 base, float metallic, float roughness, vec3 n, vec3 l, vec3 v) {
+  float n_dot_l = dot(n, l);
+  if (!(n_dot_l > 0.0)) return vec3(0.0);
+  float n_dot_v = dot(n, v);
+  vec3 h = safe_normalize(l + v, n);
+  float alpha = roughness * roughness;
+  vec3 c_diff = base * (1.0 - metallic);
+  vec3 f0 = vec3(0.04) * (1.0 - metallic) + base * metallic;
+  vec3 fresnel = schlick_fresnel(f0, dot(v, h));
+  vec3 diffuse = (vec3(1.0) - fresnel) * c_diff * (1.0 / kPi);
+  float d = ggx_distribution(dot(n, h), alpha);
+  if (d == 0.0) return diffuse;
+  return diffuse + fresnel * (d * smith_visibility(n_dot_l, n_dot_v, alpha));
+}
+vec3 pbr_shade(vec3 p, vec3 n) {
+  vec3 v = safe_normalize(u_eye - p, n);
+  vec3 base = max(u_diffuse, vec3(0.0));
+  float metallic = clamp(u_metallic, 0.0, 1.0), roughness = clamp(u_roughness, 0.0, 1.0);
+  vec3 c = u_ambient * base;
+  vec3 to_light = u_light_position - p;
+  float d = length(to_light);
+  if (d > 0.0) {
+    vec3 l = safe_normalize(to_light, vec3(0, 0, 1));
+    c += u_light_color * attenuation(d) * pbr_brdf(base, metallic, roughness, n, l, v) * max(dot(n, l), 0.0);
+  }
+  return c;
+}
+#endif
 #elif defined(NORMAL_MAPPED)
 in vec2 v_uv;
 in vec3 v_world_position;
@@ -181,6 +231,9 @@ void main() {
   mat3 tbn = tangent_frame(v_normal, v_tangent.xyz, v_tangent.w);
   vec3 n = tbn * decode_normal(sample_texture(u_normal_map, v_uv));
   o_color = vec4(shade(u_diffuse, v_world_position, n), 1.0);
+#elif defined(PBR)
+  vec3 n = safe_normalize(v_normal, vec3(0, 0, 1));
+  o_color = vec4(pbr_shade(v_world_position, n), 1.0);
 #elif defined(HELLO_TEXTURE)
   o_color = texture(u_base_color, v_uv);
 #elif defined(STUDENT)
@@ -206,6 +259,7 @@ const char* shading_define(Shading s) {
     case Shading::phong: return "#define PHONG\n";
     case Shading::hello_texture: return "#define HELLO_TEXTURE\n";
     case Shading::student: return "#define STUDENT\n";
+    case Shading::pbr: return "#define PBR\n";
   }
   return "";
 }
@@ -457,7 +511,7 @@ void GlRenderer::load(const StandardScene& scene, GlLod lod) {
   s.index_count = GLsizei(scene.mesh.indices.size());
 
   if (scene.base_color.width() > 0 && scene.shading != Shading::unlit && scene.shading != Shading::phong &&
-      scene.shading != Shading::normal_mapped) {
+      scene.shading != Shading::normal_mapped && scene.shading != Shading::pbr) {
     glActiveTexture(GL_TEXTURE0);
     s.base_color = upload_texture(scene.base_color, scene.sampler);
   }
@@ -484,6 +538,11 @@ void GlRenderer::load(const StandardScene& scene, GlLod lod) {
   glUniform3fv(location("u_diffuse"), 1, &scene.material.diffuse[0]);
   glUniform3fv(location("u_specular"), 1, &scene.material.specular[0]);
   glUniform1f(location("u_shininess"), scene.material.shininess);
+  if (scene.shading == Shading::pbr) {  // the base colour in u_diffuse
+    glUniform3fv(location("u_diffuse"), 1, &scene.pbr.base_color[0]);
+    glUniform1f(location("u_metallic"), scene.pbr.metallic);
+    glUniform1f(location("u_roughness"), scene.pbr.roughness);
+  }
   glUniform1i(location("u_base_color"), 0);
   glUniform1i(location("u_normal_map"), 1);
   if (s.base_color) {

@@ -94,7 +94,7 @@ void quad_camera(StandardScene& s) {
 std::vector<std::string> standard_scene_names() {
   return {"SphereFlat", "SphereGouraudTexture", "SpherePhongTrilinear", "SphereNormalMapped",
           "QuadFlat",   "QuadPhong",            "Sphere400kPhong",      "HelloTextureCube",
-          "SphereStudent"};
+          "SphereStudent", "SpherePbr"};
 }
 
 StandardScene make_standard_scene(const std::string& name, int width, int height, const std::string& images_dir) {
@@ -127,6 +127,10 @@ StandardScene make_standard_scene(const std::string& name, int width, int height
     s.shading = Shading::student;
     s.base_color = make_checker_texture();
     s.sampler = SamplerState{.wrap_u = Wrap::repeat, .wrap_v = Wrap::clamp_to_edge};
+  } else if (name == "SpherePbr") {
+    // A rough red dielectric with a little metal: both lobes, the highlight well inside the disc.
+    s.shading = Shading::pbr;
+    s.pbr = PbrMaterial{.base_color = vec3(0.85f, 0.35f, 0.20f), .metallic = 0.25f, .roughness = 0.4f};
   } else if (name == "Sphere400kPhong") {
     s.shading = Shading::phong;
     s.material.diffuse = vec3(0.35f, 0.55f, 0.80f);
@@ -213,6 +217,12 @@ DrawStats draw_standard_scene(const StandardScene& s, RenderTarget& target, Draw
     }
     case Shading::hello_texture: {
       const hello_texture::HelloTextureShader shader{vp * s.model, base};
+      return draw(target, s.mesh, shader, options);
+    }
+    case Shading::pbr: {
+      PbrShader shader;
+      shader.model = s.model, shader.view_projection = vp, shader.normals = normals;
+      shader.lights = &s.lights, shader.material = s.pbr, shader.eye = s.eye;
       return draw(target, s.mesh, shader, options);
     }
   }

@@ -16,6 +16,8 @@
 //   Shading::hello_texture     hello_texture::HelloTextureShader (lesson 1): bilinear, level 0
 //   Shading::student           StudentShader (student_shader.hpp): Blinn-Phong + bilinear texture,
 //                              level 0, in the plainest style (normalize, max, pow, texture)
+//   Shading::pbr               PbrShader (shaders/pbr.hpp): glTF's metallic-roughness BRDF per
+//                              fragment (the factors of `pbr`, no textures)
 // gl_renderer.cpp holds the same formulas in GLSL 330, one #define per shading.
 #pragma once
 
@@ -26,7 +28,7 @@
 
 namespace glass::bench {
 
-enum class Shading { unlit, gouraud_textured, phong_textured, normal_mapped, phong, hello_texture, student };
+enum class Shading { unlit, gouraud_textured, phong_textured, normal_mapped, phong, hello_texture, student, pbr };
 
 struct StandardScene {
   std::string name;  // as the benchmark and the comparison print it, e.g. "SpherePhongTrilinear"
@@ -40,6 +42,7 @@ struct StandardScene {
   vec3 eye{0, 0, 3};  // the camera position the shaders light from
   Lights lights;
   Material material;
+  PbrMaterial pbr;  // Shading::pbr's
   Cull cull = Cull::back;
   vec4 clear_color{0.02f, 0.02f, 0.03f, 1.0f};
 
@@ -49,7 +52,7 @@ struct StandardScene {
 
 // The scene names, in the order the comparison prints them:
 //   SphereFlat, SphereGouraudTexture, SpherePhongTrilinear, SphereNormalMapped,
-//   QuadFlat, QuadPhong, Sphere400kPhong, HelloTextureCube, SphereStudent.
+//   QuadFlat, QuadPhong, Sphere400kPhong, HelloTextureCube, SphereStudent, SpherePbr.
 std::vector<std::string> standard_scene_names();
 
 // Builds scene `name` at width x height (1920x1080 is the standard size; the agreement test

@@ -1,8 +1,13 @@
-// fuzz_gltf: load_gltf on a .gltf or .glb file made of the input's bytes (see fuzz_targets.hpp).
+// fuzz_gltf: load_gltf on a .gltf or .glb file made of the input's bytes (see fuzz_targets.hpp),
+// then, for a file it loads, a 16x16 render of it with its own materials (file_materials.hpp:
+// every factor, texture, sampler, alpha mode and side the fuzzer makes reaches the pbr variants),
+// whose every pixel must be finite.
+#include <cmath>
 #include <cstring>
 
 #include <error.hpp>
 #include <geometry/gltf.hpp>
+#include <scene/render.hpp>
 
 #include "fuzz_util.hpp"
 
@@ -33,6 +38,24 @@ int fuzz_gltf(const std::uint8_t* data, std::size_t size) {
       check_mesh(part.mesh, who);
     }
   }
+
+  Scene scene;
+  scene.camera.eye = {0.5f, 0.5f, 3}, scene.camera.target = {0.5f, 0.5f, 0};
+  scene.lights.ambient = vec3(0.1f);
+  scene.lights.points.push_back({.position = {1, 2, 3}, .color = vec3(3)});
+  scene.lights.directionals.push_back({.direction = {-1, -1, -1}, .color = vec3(1)});
+  scene.objects.push_back({.name = "fuzzed", .mesh = MeshFile{file}, .transform = {}, .material = {},
+                           .file_materials = true, .material_overrides = {}});
+  scene.settings.width = scene.settings.height = 16, scene.settings.threads = 1;
+  RenderResult r;
+  try {
+    r = render(scene);
+  } catch (const Error&) {
+    return 0;  // a texture a material names that cannot be read, say: refused with a message
+  }
+  for (const vec4& p : r.image.pixels)
+    check(std::isfinite(p.r) && std::isfinite(p.g) && std::isfinite(p.b) && std::isfinite(p.a),
+          "a render with the file's materials has a non-finite pixel");
   return 0;
 }
 

@@ -45,6 +45,7 @@
 #include "pipeline/trace.hpp"
 #include "pipeline/wide_check.hpp"
 #include "pipeline/wide_fragment.hpp"
+#include "scene/file_materials.hpp"
 #include "scene/render.hpp"
 #include "scene/scene.hpp"
 #include "scene/scene_file.hpp"

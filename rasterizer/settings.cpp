@@ -65,6 +65,10 @@ void non_negative(const std::string& who, const std::string& field, float x) {
   if (x < 0) refuse(who, field, number_text(x), "must not be negative");
 }
 
+void unit_interval(const std::string& who, const std::string& field, float x) {
+  if (!(x >= 0 && x <= 1)) refuse(who, field, number_text(x), "must lie from 0 to 1");
+}
+
 bool finite_matrix(const mat4& m) {
   for (int c = 0; c < 4; ++c)
     for (int r = 0; r < 4; ++r)
@@ -186,6 +190,20 @@ void check_scene(const Scene& scene) {
     slot(o.material.base_color, "material.base_color");
     slot(o.material.normal_map, "material.normal_map");
     slot(o.material.height_map, "material.height_map");
+    // glTF's metallic-roughness factors (read by shading pbr; checked for every model alike).
+    unit_interval(who, "material.metallic", o.material.metallic);
+    unit_interval(who, "material.roughness", o.material.roughness);
+    unit_interval(who, "material.occlusion_strength", o.material.occlusion_strength);
+    unit_interval(who, "material.opacity", o.material.opacity);
+    unit_interval(who, "material.alpha_cutoff", o.material.alpha_cutoff);
+    colour(who, "material.emissive", o.material.emissive);
+    finite(who, "material.normal_scale", o.material.normal_scale);
+    if (std::abs(o.material.normal_scale) > kMaxCoordinate)
+      refuse(who, "material.normal_scale", number_text(o.material.normal_scale),
+             "must lie within ±" + number_text(kMaxCoordinate));
+    slot(o.material.metallic_roughness, "material.metallic_roughness");
+    slot(o.material.occlusion, "material.occlusion");
+    slot(o.material.emissive_map, "material.emissive_map");
   }
 }
 

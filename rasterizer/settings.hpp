@@ -32,7 +32,8 @@
 //               not all 0; 1 / (c + l·d + q·d²) is capped at kMaxAttenuation (reflectance.hpp), so
 //               a surface at a light with c = 0 stays finite. Directions: coordinates, not zero.
 //   Material    diffuse, specular: colours. shininess: finite, >= 0.
-//   MaterialDesc  height_strength: finite, within ±kMaxCoordinate.
+//   MaterialDesc  height_strength, normal_scale: finite, within ±kMaxCoordinate. metallic, roughness,
+//               occlusion_strength, opacity, alpha_cutoff: 0 to 1 (glTF's ranges). emissive: a colour.
 //   SamplerState  lod_bias finite; min_lod, max_lod not NaN (±infinity: no bound) and
 //               min_lod <= max_lod; max_anisotropy 1 to 16; border_color: a colour.
 //   Transform   translate, scale, matrix: coordinates; rotate_degrees: finite (any angle). A

@@ -9,6 +9,7 @@ packages=(g++ cmake make pkg-config libglm-dev libopenimageio-dev libgtest-dev l
           libegl-dev libopengl-dev libgl1-mesa-dri libegl-mesa0  # Mesa's llvmpipe, for benchmarks/llvmpipe_compare
           libsdl2-dev libimgui-dev xvfb xauth  # glass view's window (tools/glass/view.hpp), and a virtual display for its test
           mkdocs  # the documentation site (docs/, mkdocs.yml), built --strict by the test suite
+          assimp-testmodels  # the gallery's real assets (examples/gallery/, credited in images/README.md)
           python3)  # course/grade.sh and the suite's checks of the course kit's graders (tests/course/)
 missing=()
 for p in "${packages[@]}"; do

@@ -9,4 +9,9 @@ build/release/tools/glass render -o out/showcase.png
 for scene in examples/scenes/*.json; do
   build/release/tools/glass render "$scene" -o "out/scene_$(basename "${scene%.json}").png" --quiet
 done
+# The gallery: real assets from Debian's assimp-testmodels, as their authors made them (each scene
+# writes out/gallery/<name>.png).
+for scene in examples/gallery/*.json; do
+  build/release/tools/glass render "$scene" --quiet
+done
 echo "showcase: images in $(pwd)/out/"

@@ -21,7 +21,8 @@ foreach(test IN ITEMS
     stability_geometry_test stability_depth_test property_test stability_shading_test stability_texture_test
     stability_tangents_test bad_input_test scene_file_test render_test trace_test counters_test debug_views_test
     glass_cli_test gdb_test rasterize_scanline_test tiles_test accuracy_cost_test allocation_test
-    glass_math_test rasterize_quads_test reflectance_wide_test wide_fragment_test settings_table_test pbr_test)
+    glass_math_test rasterize_quads_test reflectance_wide_test wide_fragment_test settings_table_test pbr_test
+    file_materials_test)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${test}.cpp)
     glass_test(${test})
   endif()
@@ -51,6 +52,9 @@ foreach(test IN ITEMS scene_file_test wide_fragment_test render_test)
     target_compile_definitions(${test} PRIVATE GLASS_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/scenes")
   endif()
 endforeach()
+if(TARGET file_materials_test)  # the gallery's scenes (examples/gallery/, assets from assimp-testmodels)
+  target_compile_definitions(file_materials_test PRIVATE GLASS_GALLERY_DIR="${PROJECT_SOURCE_DIR}/examples/gallery")
+endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/llvmpipe.cmake)
   include(llvmpipe.cmake)  # llvmpipe_agreement_test: Glass's images against Mesa's llvmpipe, where it is installed
 endif()

@@ -74,12 +74,7 @@ ivec2 pixel_of(const Scene& scene, vec3 p) {
   return {int(std::floor(x)), int(std::floor(y))};
 }
 
-RenderTarget as_target(const Image& image) {
-  RenderTarget t(image.width, image.height, TargetOptions{.depth = false});
-  for (int y = 0; y < image.height; ++y)
-    for (int x = 0; x < image.width; ++x) t.color(x, y) = image.at(x, y);
-  return t;
-}
+using testing::as_target;
 
 // Rendered once per view for the whole binary.
 const Image& view_image(View view) {

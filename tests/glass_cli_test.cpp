@@ -216,6 +216,46 @@ TEST(GlassCli, AMissingSceneFileExitsOneNamingItAndWritesNothing) {
   EXPECT_FALSE(fs::exists(image));
 }
 
+// A mesh file instead of a scene: drawn with its own materials (model_scene), warnings on stderr;
+// a material naming a missing texture: exit 1 naming the file, the material and the key, no image.
+TEST(GlassCliRender, AMeshFileIsRenderedAsAuthoredOrRefusedNamingItsMaterial) {
+  const auto write_obj = [](const std::string& name, const std::string& mtl) {
+    const fs::path obj = out_dir() / (name + ".obj");
+    std::ofstream(out_dir() / (name + ".mtl")) << mtl;
+    std::ofstream(obj) << "mtllib " << name << ".mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\n"
+                       << "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvn 0 0 1\nusemtl m\nf 1/1/1 2/2/1 3/3/1 4/4/1\n";
+    return obj;
+  };
+  glass::Image texel(1, 1);
+  texel.at(0, 0) = glass::vec4(0.2f, 0.6f, 0.9f, 1);
+  glass::save_image(out_dir() / "cli_quad_texture.png", texel);
+  const fs::path image = fresh("mesh_file.png");
+  const fs::path quad = write_obj("cli_quad", "newmtl m\nKd 1 1 1\nd 0.5\nmap_Kd cli_quad_texture.png\n");
+  const Outcome r = run_glass({"render", quad.string(), "-o", image.string(), "--size", "64x48"}, "mesh_file");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(contains(r.err, "glass: warning: ")) << r.err;
+  EXPECT_TRUE(contains(r.err, "cli_quad.obj: material 'm' has d 0.5: drawn opaque")) << r.err;
+  ASSERT_TRUE(fs::exists(image));
+  const glass::Image drawn = glass::load_image(image);
+  const glass::vec4 centre = drawn.at(32, 24);
+  EXPECT_GT(centre.b, centre.r);  // the texture's blue, lit
+  EXPECT_NEAR(drawn.at(0, 0).r, 0.05f, 0.01f);  // model_scene's dark grey background
+  // --shading overrides the file's materials' model ("shading" added to the overrides).
+  const fs::path as_pbr = fresh("mesh_file_pbr.png");
+  const Outcome p = run_glass({"render", quad.string(), "-o", as_pbr.string(), "--size", "64x48", "--shading", "pbr",
+                               "--stats", "-q"}, "mesh_file_pbr");
+  EXPECT_EQ(p.code, 0) << p.err;
+  EXPECT_TRUE(contains(p.out, "cli_quad.obj / 'm'")) << p.out;
+  EXPECT_TRUE(contains(p.out, "pbr+texture+directional")) << p.out;
+
+  const fs::path lost_image = fresh("mesh_file_lost.png");
+  const fs::path lost = write_obj("cli_lost", "newmtl m\nKd 1 1 1\nmap_Kd no_such_texture.png\n");
+  const Outcome e = run_glass({"render", lost.string(), "-o", lost_image.string()}, "mesh_file_lost");
+  EXPECT_EQ(e.code, 1) << e.err;
+  EXPECT_TRUE(contains(e.err, "cli_lost.obj: material 'm', map_Kd: cannot read image")) << e.err;
+  EXPECT_FALSE(fs::exists(lost_image));
+}
+
 TEST(GlassCli, ASceneFileErrorExitsOneWithTheParsersMessage) {
   const fs::path image = fresh("syntax_error.png");
   const std::string scene = std::string(GLASS_SCENES_DIR) + "/bad/syntax_error.json";

@@ -22,6 +22,12 @@
 //                         (50.8 dB, 10% off by > 1).
 //   QuadPhong             measured: PSNR 98 dB, 0 pixels off by > 1 (float rounding only).
 //                         Required: PSNR >= 80 dB, <= 0.01% off by > 1, none off by > 8.
+//   SpherePbr             glTF's metallic-roughness BRDF, pbr.hpp against the same formulas in GLSL:
+//                         measured (2026-12-18) PSNR 87.3 dB, 0 pixels off by > 1, largest difference 1
+//                         level (float rounding: sqrt, the divisions, fused multiply-adds). Required as
+//                         QuadPhong: PSNR >= 80 dB, <= 0.01% off by > 1, none by > 8. Rejected: the
+//                         roughness 0.05 higher (45.5 dB, 6.3% off by > 1), the metallic 0.05 higher
+//                         (46.4 dB, 25% off by > 1).
 // Each tolerance must reject a wrong image, and does (measured): the flat colour 3% brighter
 // (PSNR 44.6, 32% of pixels off by > 1); the sphere's light moved by 0.5 (39.6 dB, 24%, 3.4% by > 8)
 // or its texture one mip level blurrier (32.6 dB, 28%, 16% by > 8); the quad's light moved by 0.05
@@ -63,6 +69,7 @@ constexpr Tolerance kFlat{.min_psnr_db = 0, .max_share_over_1 = 0.001, .max_shar
 constexpr Tolerance kPhongTrilinear{.min_psnr_db = 50, .max_share_over_1 = 0.03, .max_share_over_8 = 0.001};
 constexpr Tolerance kPhongTrilinearSameLod{.min_psnr_db = 65, .max_share_over_1 = 0.001, .max_share_over_8 = 0};
 constexpr Tolerance kPhongQuad{.min_psnr_db = 80, .max_share_over_1 = 0.0001, .max_share_over_8 = 0};
+constexpr Tolerance kPbr{.min_psnr_db = 80, .max_share_over_1 = 0.0001, .max_share_over_8 = 0};
 
 // gcc defines __SANITIZE_ADDRESS__ under -fsanitize=address; clang 14 only answers __has_feature.
 #if defined(__has_feature)
@@ -183,6 +190,19 @@ TEST_F(LlvmpipeAgreement, PhongQuadAgrees) {
   expect_agrees("QuadPhong", scene, expected, kPhongQuad);
   scene.lights.points[0].position.x += 0.05f;  // the light moved a little (0.05 of the quad's half width)
   expect_rejected("wrong_light", scene, expected, kPhongQuad);
+}
+
+// glTF's metallic-roughness BRDF (shading/pbr.hpp) against the same formulas in GLSL
+// (gl_renderer.cpp's PBR): a rough red dielectric with a little metal and one point light.
+TEST_F(LlvmpipeAgreement, PbrSphereAgrees) {
+  StandardScene scene = glass::bench::make_standard_scene("SpherePbr", kWidth, kHeight);
+  const glass::Image expected = gl_image(scene);
+  expect_agrees("SpherePbr", scene, expected, kPbr);
+  StandardScene rougher = scene;
+  rougher.pbr.roughness += 0.05f;  // 0.4 to 0.45: the highlight wider and dimmer
+  expect_rejected("wrong_roughness", rougher, expected, kPbr);
+  scene.pbr.metallic += 0.05f;  // 0.25 to 0.3
+  expect_rejected("wrong_metallic", scene, expected, kPbr);
 }
 
 // The comparison itself: identical images agree exactly, and a one-level change shows.

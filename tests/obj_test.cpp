@@ -241,11 +241,26 @@ TEST(ObjErrors, MalformedLinesNameFileAndLine) {
            {"bad_corner.obj", tri + "f 1/ 2 3\n"},
            {"nan_position.obj", tri + "v nan 0 0\nf 1 2 3\n"},
            {"inf_position.obj", tri + "v 0 inf 0\nf 1 2 3\n"},
-           {"zero_normal.obj", tri + "vn 0 0 0\nf 1 2 3\n"},
        }) {
     const fs::path p = write(name, text);
     EXPECT_NE(error_of(p).find(p.string() + ":4:"), std::string::npos) << name << ": " << error_of(p);
   }
+}
+
+// A normal of zero length is no normal (real files have them: assimp's spider.obj): the corners
+// that use it get the computed normal, with a warning at its line; the others keep theirs.
+TEST(Obj, AZeroLengthNormalIsReplacedByTheComputedOneWithAWarning) {
+  const fs::path p = write("zero_normal.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 0\nvn 0 0 -1\nf 1//1 2//1 3//2\n");
+  const glass::ObjModel m = glass::load_obj(p);
+  ASSERT_EQ(m.meshes.size(), 1u);
+  const glass::Mesh& mesh = m.meshes[0].mesh;
+  ASSERT_EQ(mesh.vertices.size(), 3u);
+  EXPECT_EQ(mesh.vertices[0].normal, glm::vec3(0, 0, 1));  // the face's, computed
+  EXPECT_EQ(mesh.vertices[1].normal, glm::vec3(0, 0, 1));
+  EXPECT_EQ(mesh.vertices[2].normal, glm::vec3(0, 0, -1));  // the file's
+  EXPECT_FALSE(m.meshes[0].has_normals);
+  ASSERT_EQ(m.warnings.size(), 1u);
+  EXPECT_EQ(m.warnings[0], p.string() + ":4: a normal of zero length; the corners that use it get the computed normal");
 }
 
 // tinyobjloader parses numbers itself: a mantissa of 400 digits overflows its double before the

@@ -53,15 +53,7 @@ Image draw_by_hand(const Scene& scene, Shader shader, Interpolation interpolatio
   return target.image();
 }
 
-::testing::AssertionResult same_pixels(const Image& a, const Image& b) {
-  if (a.width != b.width || a.height != b.height) return ::testing::AssertionFailure() << "sizes differ";
-  std::size_t differ = 0, first = 0;
-  for (std::size_t i = 0; i < a.pixels.size(); ++i)
-    if (a.pixels[i] != b.pixels[i] && differ++ == 0) first = i;
-  if (differ == 0) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << differ << " pixels differ, the first at (" << first % std::size_t(a.width)
-                                       << ", " << first / std::size_t(a.width) << ")";
-}
+using testing::same_pixels;
 
 bool any_lit_pixel(const Image& image) {
   for (const vec4& p : image.pixels)

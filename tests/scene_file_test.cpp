@@ -416,7 +416,7 @@ TEST(SceneFileErrors, MissingRequiredKey) {
 TEST(SceneFileErrors, InconsistentMaterial) {
   EXPECT_HAS(load_error(kScenes / "bad" / "inconsistent_material.json"),
              "inconsistent_material.json:7:9: objects[0].material: 'normal_map' needs \"shading\": \"normal_mapped\" "
-             "(shading is 'phong')");
+             "or \"pbr\" (shading is 'phong')");
   EXPECT_HAS(error_of(R"({"objects": [{"mesh": "cube", "material": {"shading": "normal_mapped"}}]})"),
              "test.json:1:55: objects[0].material.shading: 'normal_mapped' needs a 'normal_map' or a 'height_map'");
   EXPECT_HAS(
@@ -438,11 +438,55 @@ TEST(SceneFileErrors, InconsistentMaterial) {
              "outputs[1]: writes 'a.png', as an earlier output does");
 }
 
+TEST(SceneFileErrors, PbrAndFileMaterialKeys) {
+  using namespace glass;
+  EXPECT_HAS(error_of(R"({"objects": [{"mesh": "cube", "material": {"roughness": 0.5}}]})"),
+             "objects[0].material: 'roughness' needs \"shading\": \"pbr\" (shading is 'phong')");
+  EXPECT_HAS(error_of(R"({"objects": [{"mesh": "cube", "material": {"shading": "pbr", "shininess": 8}}]})"),
+             "objects[0].material: 'shininess' is Blinn-Phong's; pbr's highlight comes from 'metallic' and 'roughness'");
+  EXPECT_HAS(error_of(R"({"objects": [{"mesh": "cube", "material": {"shading": "pbr", "metallic": 1.5}}]})"),
+             "objects[0].material.metallic: must be 0 to 1, got 1.5");
+  EXPECT_HAS(error_of(R"({"objects": [{"mesh": "cube", "material": {"shading": "pbr", "alpha_cutoff": 0.2}}]})"),
+             "objects[0].material: 'alpha_cutoff' applies to \"alpha_mode\": \"mask\"");
+  EXPECT_HAS(error_of(R"({"objects": [{"mesh": "cube", "material": {"shading": "pbr", "alpha_mode": "clip"}}]})"),
+             "objects[0].material.alpha_mode: unknown value 'clip' (one of: opaque, mask, blend)");
+  EXPECT_HAS(error_of(R"({"objects": [{"mesh": "cube", "material": "from_file"}]})"),
+             "objects[0].material: \"from_file\" needs a mesh file: the mesh is a shape");
+  EXPECT_HAS(error_of(R"({"objects": [{"mesh": "cube", "material": {"from_file": true}}]})"),
+             "objects[0].material.from_file: needs a mesh file: the mesh is a shape");
+  EXPECT_HAS(error_of(R"({"objects": [{"mesh": "cube", "material": "shiny"}]})"),
+             "objects[0].material: expected a material object or \"from_file\", got the string 'shiny'");
+  // Accepted: a pbr material with every key, a mesh file's materials with overrides.
+  const Scene s = parse_scene(R"({"objects": [
+      {"mesh": "sphere", "material": {"shading": "pbr", "diffuse": [1, 0.5, 0], "metallic": 0, "roughness": 0.25,
+        "emissive": [0.1, 0, 0], "opacity": 0.5, "alpha_mode": "mask", "alpha_cutoff": 0.25, "normal_scale": 2,
+        "occlusion_strength": 0.5}},
+      {"mesh": {"file": "a.glb"}},
+      {"mesh": {"file": "a.glb"}, "material": {"from_file": true, "shading": "phong", "normal_map": "n.png"}},
+      {"mesh": {"file": "a.glb"}, "material": {"from_file": false, "diffuse": [1, 1, 1]}}]})");
+  const MaterialDesc& m = s.objects[0].material;
+  EXPECT_EQ(m.shading, ShadingModel::pbr);
+  EXPECT_EQ(m.metallic, 0.0f);
+  EXPECT_EQ(m.roughness, 0.25f);
+  EXPECT_EQ(m.emissive, vec3(0.1f, 0, 0));
+  EXPECT_EQ(m.opacity, 0.5f);
+  EXPECT_EQ(m.alpha_mode, AlphaMode::mask);
+  EXPECT_EQ(m.alpha_cutoff, 0.25f);
+  EXPECT_EQ(m.normal_scale, 2.0f);
+  EXPECT_EQ(m.occlusion_strength, 0.5f);
+  EXPECT_FALSE(s.objects[0].file_materials);
+  EXPECT_TRUE(s.objects[1].file_materials);
+  EXPECT_TRUE(s.objects[1].material_overrides.empty());
+  EXPECT_TRUE(s.objects[2].file_materials);
+  EXPECT_EQ(s.objects[2].material_overrides, (std::vector<std::string>{"shading", "normal_map"}));
+  EXPECT_FALSE(s.objects[3].file_materials);
+}
+
 TEST(SceneFileErrors, UnknownNamesListTheValidOnes) {
   EXPECT_HAS(
       load_error(kScenes / "bad" / "unknown_enum.json"),
       "unknown_enum.json:3:47: objects[0].material.shading: unknown value 'blinn' (one of: unlit, flat, gouraud, "
-      "phong, normal_mapped)");
+      "phong, normal_mapped, pbr)");
   EXPECT_HAS(error_of(R"({"objects": [{"mesh": "cone"}]})"),
              "objects[0].mesh: unknown shape 'cone' ('cube', 'quad', 'sphere'");
   EXPECT_HAS(error_of(R"({"outputs": [{"file": "a.png", "view": "depths"}]})"),

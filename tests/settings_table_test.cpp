@@ -72,7 +72,14 @@ glass::Scene base_scene() {
   box.material.shading = glass::ShadingModel::normal_mapped;
   box.material.height_map = glass::TextureSlot{.texture = texture, .sampler = sampler};
   box.material.height_strength = 2;
-  s.objects = {ball, box};
+  glass::SceneObject gem{.name = "gem", .mesh = glass::ShapeSphere{.segments = 12, .rings = 6}};
+  gem.transform.translate = vec3(0, 0.9f, 0), gem.transform.scale = vec3(0.4f);
+  gem.material.shading = glass::ShadingModel::pbr;
+  gem.material.metallic = 0.5f, gem.material.roughness = 0.3f, gem.material.emissive = vec3(0.1f);
+  gem.material.alpha_mode = glass::AlphaMode::mask;
+  gem.material.normal_map = glass::TextureSlot{.texture = texture, .sampler = sampler};
+  gem.material.base_color = glass::TextureSlot{.texture = texture, .sampler = sampler};
+  s.objects = {ball, box, gem};
   return s;
 }
 
@@ -81,6 +88,7 @@ bool positive(float v) { return finite(v) && v > 0; }
 bool non_negative(float v) { return finite(v) && !(v < 0); }
 bool coordinate(float v) { return finite(v) && std::abs(v) <= glass::kMaxCoordinate; }
 bool color(float v) { return finite(v) && !(v < 0) && v <= glass::kMaxColor; }
+bool unit(float v) { return v >= 0 && v <= 1; }
 
 struct Row {
   std::string field;                                  // as messages name it
@@ -121,6 +129,13 @@ const std::vector<Row>& rows() {
       {"material.specular", [](auto& s, float v) { s.objects[0].material.material.specular.g = v; }, color},
       {"material.shininess", [](auto& s, float v) { s.objects[0].material.material.shininess = v; }, non_negative},
       {"material.height_strength", [](auto& s, float v) { s.objects[1].material.height_strength = v; }, coordinate},
+      {"material.metallic", [](auto& s, float v) { s.objects[2].material.metallic = v; }, unit},
+      {"material.roughness", [](auto& s, float v) { s.objects[2].material.roughness = v; }, unit},
+      {"material.occlusion_strength", [](auto& s, float v) { s.objects[2].material.occlusion_strength = v; }, unit},
+      {"material.opacity", [](auto& s, float v) { s.objects[2].material.opacity = v; }, unit},
+      {"material.alpha_cutoff", [](auto& s, float v) { s.objects[2].material.alpha_cutoff = v; }, unit},
+      {"material.emissive", [](auto& s, float v) { s.objects[2].material.emissive.g = v; }, color},
+      {"material.normal_scale", [](auto& s, float v) { s.objects[2].material.normal_scale = v; }, coordinate},
       {"sampler.lod_bias", [](auto& s, float v) { ball_sampler(s).lod_bias = v; }, finite},
       {"sampler.min_lod", [](auto& s, float v) { ball_sampler(s).min_lod = v; },
        [](float v) { return !std::isnan(v) && v <= 1000; }},

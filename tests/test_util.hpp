@@ -52,6 +52,25 @@ inline ::testing::AssertionResult matches_golden(const RenderTarget& target, con
                                        << diff;
 }
 
+// Two images equal bit for bit (NaN counts as different), or where the first difference is.
+inline ::testing::AssertionResult same_pixels(const Image& a, const Image& b) {
+  if (a.width != b.width || a.height != b.height) return ::testing::AssertionFailure() << "sizes differ";
+  std::size_t differ = 0, first = 0;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i)
+    if (a.pixels[i] != b.pixels[i] && differ++ == 0) first = i;
+  if (differ == 0) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << differ << " pixels differ, the first at (" << first % std::size_t(a.width)
+                                       << ", " << first / std::size_t(a.width) << ")";
+}
+
+// An image (render()'s) as a target, for matches_golden.
+inline RenderTarget as_target(const Image& image) {
+  RenderTarget t(image.width, image.height, TargetOptions{.depth = false});
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) t.color(x, y) = image.at(x, y);
+  return t;
+}
+
 // No NaN or infinity reached the colour or depth buffer.
 inline ::testing::AssertionResult all_finite(const RenderTarget& target) {
   for (int y = 0; y < target.height(); ++y)

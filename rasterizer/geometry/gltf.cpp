@@ -161,6 +161,40 @@ const char* type_name(int type) {
   }
 }
 
+}  // namespace
+
+SamplerState gltf_sampler(int wrap_s, int wrap_t, int mag_filter, int min_filter, const std::string& where) {
+  const auto wrap = [&](int code, const char* name) {
+    switch (code) {
+      case 10497: return Wrap::repeat;
+      case 33648: return Wrap::mirrored_repeat;
+      case 33071: return Wrap::clamp_to_edge;
+      default: throw Error(where + ": " + name + " " + std::to_string(code) + " is not a glTF wrap mode (10497, 33648, 33071)");
+    }
+  };
+  SamplerState s;
+  s.wrap_u = wrap(wrap_s, "wrapS");
+  s.wrap_v = wrap(wrap_t, "wrapT");
+  switch (mag_filter) {
+    case -1: case 9729: s.mag_filter = Filter::linear; break;
+    case 9728: s.mag_filter = Filter::nearest; break;
+    default: throw Error(where + ": magFilter " + std::to_string(mag_filter) + " is not a glTF filter (9728, 9729)");
+  }
+  switch (min_filter) {
+    case 9728: s.min_filter = Filter::nearest, s.mip_filter = MipFilter::none; break;
+    case 9729: s.min_filter = Filter::linear, s.mip_filter = MipFilter::none; break;
+    case 9984: s.min_filter = Filter::nearest, s.mip_filter = MipFilter::nearest; break;
+    case 9985: s.min_filter = Filter::linear, s.mip_filter = MipFilter::nearest; break;
+    case 9986: s.min_filter = Filter::nearest, s.mip_filter = MipFilter::linear; break;
+    case -1: case 9987: s.min_filter = Filter::linear, s.mip_filter = MipFilter::linear; break;
+    default:
+      throw Error(where + ": minFilter " + std::to_string(min_filter) + " is not a glTF filter (9728, 9729, 9984 to 9987)");
+  }
+  return s;
+}
+
+namespace {
+
 class Loader {
  public:
   Loader(const Path& path, const tinygltf::Model& model, const GltfOptions& options, GltfModel& out)
@@ -215,19 +249,71 @@ class Loader {
           vec4(pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2], pbr.baseColorFactor[3]);
       mat.metallic_factor = float(pbr.metallicFactor);
       mat.roughness_factor = float(pbr.roughnessFactor);
+      if (!src.emissiveFactor.empty() && src.emissiveFactor.size() != 3) fail(where + ": emissiveFactor needs 3 numbers");
       if (src.emissiveFactor.size() == 3)
         mat.emissive_factor = vec3(src.emissiveFactor[0], src.emissiveFactor[1], src.emissiveFactor[2]);
       mat.alpha_mode = src.alphaMode;
       mat.alpha_cutoff = float(src.alphaCutoff);
       mat.double_sided = src.doubleSided;
       mat.normal_scale = float(src.normalTexture.scale);
-      if (pbr.baseColorTexture.index >= 0)
-        mat.base_color_texture = texture(pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord, ColorRole::color,
-                                         "the baseColorTexture of " + where, mat.base_color_source);
-      if (src.normalTexture.index >= 0)
-        mat.normal_texture = texture(src.normalTexture.index, src.normalTexture.texCoord, ColorRole::data,
-                                     "the normalTexture of " + where, mat.normal_source);
+      mat.occlusion_strength = float(src.occlusionTexture.strength);
+      check_factors(mat, where);
+      const auto load = [&](const auto& info, ColorRole role, const char* name, std::optional<Texture>& out,
+                            SamplerState& sampler, std::string& source) {
+        if (info.index < 0) return;
+        const std::string what = std::string("the ") + name + " of " + where;
+        out = texture(info.index, info.texCoord, role, what, source);
+        sampler = sampler_of(info.index, what);
+      };
+      load(pbr.baseColorTexture, ColorRole::color, "baseColorTexture", mat.base_color_texture, mat.base_color_sampler,
+           mat.base_color_source);
+      load(src.normalTexture, ColorRole::data, "normalTexture", mat.normal_texture, mat.normal_sampler,
+           mat.normal_source);
+      load(pbr.metallicRoughnessTexture, ColorRole::data, "metallicRoughnessTexture", mat.metallic_roughness_texture,
+           mat.metallic_roughness_sampler, mat.metallic_roughness_source);
+      load(src.occlusionTexture, ColorRole::data, "occlusionTexture", mat.occlusion_texture, mat.occlusion_sampler,
+           mat.occlusion_source);
+      load(src.emissiveTexture, ColorRole::color, "emissiveTexture", mat.emissive_texture, mat.emissive_sampler,
+           mat.emissive_source);
       out_.materials.push_back(std::move(mat));
+    }
+  }
+
+  // glTF's ranges ("Materials"): a factor outside them, or NaN, names the material and the value.
+  void check_factors(const GltfMaterial& m, const std::string& where) const {
+    const auto unit = [&](const char* name, float x) {
+      if (!(x >= 0 && x <= 1)) fail(where + ": " + name + " " + number(x) + " is outside glTF's range [0, 1]");
+    };
+    for (int c = 0; c < 4; ++c) unit("baseColorFactor", m.base_color_factor[c]);
+    unit("metallicFactor", m.metallic_factor);
+    unit("roughnessFactor", m.roughness_factor);
+    unit("occlusionTexture.strength", m.occlusion_strength);
+    for (int c = 0; c < 3; ++c)
+      if (!(m.emissive_factor[c] >= 0 && std::isfinite(m.emissive_factor[c])))
+        fail(where + ": emissiveFactor " + number(m.emissive_factor[c]) + " must be finite and at least 0");
+    if (!std::isfinite(m.normal_scale)) fail(where + ": normalTexture.scale " + number(m.normal_scale) + " is not finite");
+    if (!(m.alpha_cutoff >= 0) || !std::isfinite(m.alpha_cutoff))
+      fail(where + ": alphaCutoff " + number(m.alpha_cutoff) + " must be finite and at least 0");
+    if (m.alpha_mode != "OPAQUE" && m.alpha_mode != "MASK" && m.alpha_mode != "BLEND")
+      fail(where + ": alphaMode " + in_quotes(m.alpha_mode) + " is not OPAQUE, MASK or BLEND");
+  }
+
+  static std::string number(double x) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.9g", x);
+    return buf;
+  }
+
+  SamplerState sampler_of(int texture_index, const std::string& what) const {
+    const tinygltf::Texture& t = m_.textures[std::size_t(texture_index)];
+    if (t.sampler < 0) return gltf_sampler(TINYGLTF_TEXTURE_WRAP_REPEAT, TINYGLTF_TEXTURE_WRAP_REPEAT, -1, -1, what);
+    if (std::size_t(t.sampler) >= m_.samplers.size())
+      fail(what + ": texture " + num(texture_index) + " names sampler " + num(t.sampler) + " of " + num(m_.samplers.size()));
+    const tinygltf::Sampler& s = m_.samplers[std::size_t(t.sampler)];
+    try {
+      return gltf_sampler(s.wrapS, s.wrapT, s.magFilter, s.minFilter, "sampler " + num(t.sampler) + " (" + what + ")");
+    } catch (const Error& e) {
+      fail(e.what());
     }
   }
 

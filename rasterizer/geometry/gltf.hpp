@@ -61,15 +61,19 @@
 //     linear (gAMA). Alpha is linear.
 //   - normal_texture: numbers (ColorRole::data, never sRGB-decoded), with normal_scale;
 //     glTF's normal maps use the OpenGL convention (+Y up), NormalMapConvention::opengl.
-//   - metallic, roughness, emissive, alpha mode, double-sided: recorded, not used by Glass.
-//     metallicRoughness, occlusion and emissive textures are not loaded.
+//   - metallic_roughness_texture and occlusion_texture: numbers (ColorRole::data); emissive_texture
+//     sRGB-decoded as the base colour's. Factors, alpha mode, cutoff and double-sided as written.
+//     The scene layer draws them (scene/file_materials.hpp); load_gltf itself only reads them.
+//   - Factors are checked: baseColorFactor, metallicFactor, roughnessFactor, occlusion strength
+//     and alphaCutoff within glTF's ranges ([0, 1], the cutoff ≥ 0), emissiveFactor finite and
+//     ≥ 0, the normal scale finite; an alphaMode not OPAQUE, MASK or BLEND is an error.
 //   Textures are Glass Textures (v = 0 at the bottom), loaded once per (image, role) through
 //   load_image (OpenImageIO): external files relative to the .gltf (with %XX decoded);
 //   data-URI and bufferView images (PNG or JPEG, told by their first bytes) through a
 //   temporary file in temp_directory_path(), removed after reading.
-//   tinygltf decodes no image (a custom image loader keeps the encoded bytes). Samplers
-//   (wrap, filter) are not read. A texture read through TEXCOORD_n with n > 0 warns (only
-//   TEXCOORD_0 is loaded).
+//   tinygltf decodes no image (a custom image loader keeps the encoded bytes). Samplers become
+//   SamplerStates (gltf_sampler, below). A texture read through TEXCOORD_n with n > 0 warns (only
+//   TEXCOORD_0 is loaded), and so does KHR_texture_transform (not applied).
 //
 // Errors (glass::Error, each starting with the file's name, then what and where, as
 // `primitive 0 of mesh 'm'` or `accessor 3`): a missing file; what tinygltf cannot parse
@@ -89,6 +93,7 @@
 #include <string>
 #include <vector>
 
+#include "../texture/sampler.hpp"
 #include "../texture/texture.hpp"
 #include "mesh.hpp"
 
@@ -116,15 +121,33 @@ struct GltfMaterial {
   std::optional<Texture> base_color_texture;  // linear (decoded from sRGB)
   std::optional<Texture> normal_texture;      // data, OpenGL convention (+Y up)
   float normal_scale = 1.0f;                  // scales the decoded normal's x and y (glTF's normalTexture.scale)
-  float metallic_factor = 1.0f;               // recorded, unused
-  float roughness_factor = 1.0f;              // recorded, unused
-  vec3 emissive_factor{0.0f};                 // recorded, unused
-  std::string alpha_mode = "OPAQUE";          // OPAQUE, MASK or BLEND; recorded, unused
+  float metallic_factor = 1.0f;
+  float roughness_factor = 1.0f;
+  std::optional<Texture> metallic_roughness_texture;  // data: G roughness, B metallic
+  std::optional<Texture> occlusion_texture;           // data: R
+  float occlusion_strength = 1.0f;
+  vec3 emissive_factor{0.0f};
+  std::optional<Texture> emissive_texture;  // linear (decoded from sRGB)
+  std::string alpha_mode = "OPAQUE";        // OPAQUE, MASK or BLEND
   float alpha_cutoff = 0.5f;
   bool double_sided = false;
+  // Each texture's glTF sampler as Glass's (gltf_sampler): wrap S/T, mag, min and mip filters.
+  SamplerState base_color_sampler{}, normal_sampler{}, metallic_roughness_sampler{}, occlusion_sampler{},
+      emissive_sampler{};
   // Where each texture came from (a file path, or e.g. "image 0 (data URI)"), for messages.
-  std::string base_color_source, normal_source;
+  std::string base_color_source, normal_source, metallic_roughness_source, occlusion_source, emissive_source;
 };
+
+// A glTF sampler (its wrapS, wrapT, magFilter and minFilter codes) as Glass's SamplerState:
+//   wrap 10497 REPEAT, 33648 MIRRORED_REPEAT, 33071 CLAMP_TO_EDGE;
+//   mag 9728 NEAREST, 9729 LINEAR; undefined (−1): linear;
+//   min 9728 NEAREST, 9729 LINEAR: level 0 only (no mipmapping, as GL reads them);
+//       9984 NEAREST_MIPMAP_NEAREST, 9985 LINEAR_MIPMAP_NEAREST, 9986 NEAREST_MIPMAP_LINEAR,
+//       9987 LINEAR_MIPMAP_LINEAR: that filter within a level, and between levels;
+//       undefined (−1): trilinear (glTF leaves it to the viewer; every common one mipmaps).
+// A texture without a sampler gets glTF's default: repeat, and the undefined filters above.
+// A code glTF does not define throws glass::Error naming it and `where`.
+SamplerState gltf_sampler(int wrap_s, int wrap_t, int mag_filter, int min_filter, const std::string& where);
 
 struct GltfMesh {
   Mesh mesh;                        // world space, counter-clockwise front faces

@@ -2,6 +2,7 @@
 
 #include <tiny_obj_loader.h>
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cstdio>
@@ -78,7 +79,9 @@ class Scanner {
         fail_unless(t.size() == 4, "a normal needs x y z");
         const std::vector<double> n = numbers(t);
         // Zero as tinyobjloader stores it, in float: 1e-50 is not zero in double but is in float.
-        fail_unless(float(n[0]) != 0 || float(n[1]) != 0 || float(n[2]) != 0, "a normal of zero length");
+        // Real files have them (assimp's spider.obj): its corners get the computed normal.
+        if (float(n[0]) == 0 && float(n[1]) == 0 && float(n[2]) == 0)
+          scan_.warnings.push_back(where() + ": a normal of zero length; the corners that use it get the computed normal");
         ++scan_.normals;
       } else if (key == "f") {
         fail_unless(t.size() >= 4, "a face needs at least three corners");
@@ -229,7 +232,7 @@ int line_of(const Path& path, std::string_view key, std::size_t index) {
 
 // tinyobjloader parses numbers its own way: "1" with 400 zeros then "e-400" is 1 to the scan
 // (std::from_chars) but infinity to it (its mantissa overflows a double first). So the values
-// it stored are checked as well: finite everywhere, and normals not of zero length.
+// it stored are checked as well: finite everywhere.
 void check_parsed_values(const tinyobj::attrib_t& a, const Path& path) {
   const auto fail = [&](std::string_view key, std::size_t index, const std::string& what) {
     const int line = line_of(path, key, index);
@@ -237,27 +240,25 @@ void check_parsed_values(const tinyobj::attrib_t& a, const Path& path) {
                 what + " (a number with too many digits?)");
   };
   const auto check = [&](const std::vector<tinyobj::real_t>& values, std::size_t arity, std::string_view key,
-                         const char* name, bool is_normal) {
+                         const char* name) {
     for (std::size_t i = 0; i + arity <= values.size(); i += arity) {
       bool finite = true;
-      double length2 = 0;
       std::string text = "(";
       for (std::size_t k = 0; k < arity; ++k) {
         const double x = values[i + k];
         finite &= std::isfinite(x);
-        length2 += x * x;
         char number[32];
         std::snprintf(number, sizeof number, "%s%.9g", k ? ", " : "", x);
         text += number;
       }
       text += ")";
       if (!finite) fail(key, i / arity, std::string(name) + " " + text + ": not finite");
-      if (is_normal && !(length2 > 0)) fail(key, i / arity, std::string(name) + " " + text + ": zero length");
     }
   };
-  check(a.vertices, 3, "v", "position", false);
-  check(a.texcoords, 2, "vt", "texture coordinate", false);
-  check(a.normals, 3, "vn", "normal", true);
+  // A normal of zero length is no normal: its corners get the computed one (the scan warns).
+  check(a.vertices, 3, "v", "position");
+  check(a.texcoords, 2, "vt", "texture coordinate");
+  check(a.normals, 3, "vn", "normal");
 }
 
 void add_warnings(std::vector<std::string>& out, const std::string& text, const Path& path) {
@@ -297,10 +298,15 @@ ObjModel load_obj(const std::filesystem::path& path) {
   for (const tinyobj::material_t& m : reader.GetMaterials()) {
     const auto dir = scan.material_dir.find(m.name);
     const Path base = dir != scan.material_dir.end() ? dir->second : path.parent_path();
-    const auto resolve = [&](const std::string& name) { return name.empty() ? Path() : base / Path(name); };
+    // Windows-made MTL files often write `map_Kd .\wood.jpg`: a backslash is a folder separator.
+    const auto resolve = [&](std::string name) {
+      std::replace(name.begin(), name.end(), '\\', '/');
+      return name.empty() ? Path() : base / Path(name);
+    };
     model.materials.push_back({m.name, vec3(m.diffuse[0], m.diffuse[1], m.diffuse[2]),
                                vec3(m.specular[0], m.specular[1], m.specular[2]), float(m.shininess),
-                               resolve(m.diffuse_texname), resolve(m.normal_texname), resolve(m.bump_texname)});
+                               resolve(m.diffuse_texname), resolve(m.normal_texname), resolve(m.bump_texname),
+                               float(m.dissolve)});
   }
 
   // Every triangle's corners, with its material, in file order.
@@ -323,6 +329,10 @@ ObjModel load_obj(const std::filesystem::path& path) {
             i.normal_index >= scan.normals)
           throw Error(path.string() + ": face index out of range after parsing (shape '" + s.name + "')");
         t[k] = {i.vertex_index, i.texcoord_index, i.normal_index};
+        if (t[k].vn >= 0) {  // a normal of zero length (warned about by the scan) is no normal
+          const tinyobj::real_t* n = &a.normals[3 * std::size_t(t[k].vn)];
+          if (!(double(n[0]) * n[0] + double(n[1]) * n[1] + double(n[2]) * n[2] > 0)) t[k].vn = -1;
+        }
       }
       offset += 3;
       const int material = f < s.mesh.material_ids.size() ? s.mesh.material_ids[f] : -1;

@@ -17,17 +17,20 @@
 //
 // Materials keep the MTL's numbers as written: Kd and Ks are usually meant as sRGB-ish
 // display values; Glass does not convert them (convert with srgb_to_linear if you treat
-// them as sRGB). Texture paths are resolved relative to the MTL file that defines them;
-// the textures themselves are not loaded or checked.
+// them as sRGB). Texture paths are resolved relative to the MTL file that defines them, a
+// backslash read as a folder separator (`map_Kd .\wood.jpg`, as Windows tools write it);
+// the textures themselves are not loaded or checked (the scene layer loads them: file_materials.hpp).
 //
 // Errors (glass::Error, naming the file and, where there is one, the line as `file:line`):
 // a file that cannot be opened; a malformed `v`, `vt`, `vn` or `f` line (too few or bad
-// numbers, NaN or infinity, a zero-length normal, a face of fewer than three corners); a
+// numbers, NaN or infinity, a face of fewer than three corners); a
 // face index that is zero or out of range (relative indices included); an `mtllib` file
 // that cannot be found or read and a `usemtl` naming a material no MTL file defines (a
 // missing material is an error, not a silent default); and a file with no faces at all
 // (an empty mesh is almost always a truncated or wrong file). Lines (`l`), points (`p`)
-// and unknown keywords are skipped, with a warning for `l` and `p`.
+// and unknown keywords are skipped, with a warning for `l` and `p`. A normal of zero length
+// (real files have them: assimp's spider.obj) is no normal: the corners that use it get the
+// computed one, with a warning naming its line.
 #pragma once
 
 #include <filesystem>
@@ -46,6 +49,7 @@ struct ObjMaterial {
   std::filesystem::path diffuse_map;   // map_Kd; empty when absent
   std::filesystem::path normal_map;    // norm
   std::filesystem::path bump_map;      // map_Bump / bump (a height map, by convention)
+  float dissolve = 1.0f;               // d (or 1 − Tr): the opacity; Glass draws every material opaque
 };
 
 struct ObjMesh {

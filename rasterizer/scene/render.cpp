@@ -1,6 +1,7 @@
 #include "render.hpp"
 
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <map>
 #include <string>
@@ -11,6 +12,7 @@
 #include "../geometry/gltf.hpp"
 #include "../geometry/obj.hpp"
 #include "../geometry/shapes.hpp"
+#include "file_materials.hpp"
 #include "../settings.hpp"
 #include "../shading/camera.hpp"
 #include "debug_views.hpp"
@@ -25,6 +27,7 @@ std::string variant_name(const Features& f) {
   if (f.specular) name += "+specular";
   if (f.point_lights) name += "+point";
   if (f.directional_lights) name += "+directional";
+  if (f.normal_map) name += "+normal_map";
   return name;
 }
 
@@ -52,42 +55,39 @@ bool has_tangents(const Mesh& mesh) {
   return mesh.vertices.empty();
 }
 
-std::vector<std::shared_ptr<const Mesh>> load_meshes(const Scene& scene, std::size_t index) {
+// The meshes of object `index`, each with its material from the file when the object asks for it.
+std::vector<FileMesh> load_meshes(const Scene& scene, std::size_t index, std::vector<std::string>& warnings) {
   const SceneObject& object = scene.objects[index];
-  std::vector<std::shared_ptr<const Mesh>> meshes;
+  std::vector<FileMesh> meshes;
+  const auto add = [&](Mesh&& mesh) { meshes.push_back(FileMesh{std::make_shared<const Mesh>(std::move(mesh))}); };
   std::visit(
       [&](const auto& source) {
         using T = std::decay_t<decltype(source)>;
         if constexpr (std::is_same_v<T, ShapeCube>) {
-          meshes.push_back(std::make_shared<const Mesh>(make_cube(source.half_extent)));
+          add(make_cube(source.half_extent));
         } else if constexpr (std::is_same_v<T, ShapeQuad>) {
-          meshes.push_back(std::make_shared<const Mesh>(make_quad()));
+          add(make_quad());
         } else if constexpr (std::is_same_v<T, ShapeSphere>) {
-          meshes.push_back(std::make_shared<const Mesh>(make_uv_sphere(source.segments, source.rings, source.radius)));
+          add(make_uv_sphere(source.segments, source.rings, source.radius));
         } else if constexpr (std::is_same_v<T, ShapePlane>) {
-          meshes.push_back(std::make_shared<const Mesh>(make_plane(source.nx, source.nz, source.half_extent)));
+          add(make_plane(source.nx, source.nz, source.half_extent));
         } else if constexpr (std::is_same_v<T, ShapeTorus>) {
-          meshes.push_back(std::make_shared<const Mesh>(
-              make_torus(source.major, source.minor, source.segments, source.sides)));
+          add(make_torus(source.major, source.minor, source.segments, source.sides));
         } else if constexpr (std::is_same_v<T, MeshFile>) {
           const std::filesystem::path path = resolve(scene, source.path);
           const std::string ext = path.extension().string();
-          if (ext == ".obj" || ext == ".OBJ") {
-            for (ObjMesh& m : load_obj(path).meshes) meshes.push_back(std::make_shared<const Mesh>(std::move(m.mesh)));
-          } else if (ext == ".gltf" || ext == ".glb") {
-            // No MikkTSpace here: render() generates tangents only for materials that use them.
-            for (GltfMesh& m : load_gltf(path, {.tangents = GltfTangents::never}).meshes)
-              meshes.push_back(std::make_shared<const Mesh>(std::move(m.mesh)));
-          } else {
+          if (ext != ".obj" && ext != ".OBJ" && ext != ".gltf" && ext != ".glb")
             throw Error(where(scene, index) + ": mesh file " + detail::in_quotes(path.string()) +
                         " is neither .obj nor .gltf/.glb");
-          }
+          meshes = load_mesh_file(path, object.file_materials, warnings);
         } else {
           if (!source) throw Error(where(scene, index) + ": the mesh pointer is null");
-          meshes.push_back(source);
+          meshes.push_back(FileMesh{source});
         }
       },
       object.mesh);
+  if (object.file_materials && !std::holds_alternative<MeshFile>(object.mesh))
+    throw Error(where(scene, index) + ": file_materials needs a mesh file (the mesh is a shape or in memory)");
   return meshes;
 }
 
@@ -99,7 +99,14 @@ struct TextureCache {
     if (slot.texture) return slot.texture;
     const std::filesystem::path path = resolve(scene, slot.path);
     auto& t = loaded[path.string() + (role == ColorRole::color ? "#color" : "#data")];
-    if (!t) t = std::make_shared<const Texture>(load_texture(path, role));
+    if (!t) {
+      try {
+        t = std::make_shared<const Texture>(load_texture(path, role));
+      } catch (const Error& e) {
+        if (slot.origin.empty()) throw;
+        throw Error(slot.origin + ": " + e.what());  // the file's material that names it
+      }
+    }
     return t;
   }
 
@@ -109,7 +116,13 @@ struct TextureCache {
                                             : resolve(scene, slot.path).string();
     auto& t = loaded[source + "#height" + std::to_string(strength)];  // kept here: the sampler points into it
     if (!t) {
-      const Image heights = slot.texture ? image_of(*slot.texture) : load_image(resolve(scene, slot.path), ColorRole::data);
+      Image heights;
+      try {
+        heights = slot.texture ? image_of(*slot.texture) : load_image(resolve(scene, slot.path), ColorRole::data);
+      } catch (const Error& e) {
+        if (slot.origin.empty()) throw;
+        throw Error(slot.origin + ": " + e.what());
+      }
       t = std::make_shared<const Texture>(height_to_normal_map(heights, strength));
     }
     return t;
@@ -150,14 +163,17 @@ void check_options(const Scene& scene, const RenderJob& job) {
   }
 }
 
-void check_material(const Scene& scene, std::size_t i) {
-  const MaterialDesc& m = scene.objects[i].material;
+void check_material(const Scene& scene, std::size_t i, const MaterialDesc& m) {
   const bool has_map = m.normal_map || m.height_map;
+  const bool maps_allowed = m.shading == ShadingModel::normal_mapped || m.shading == ShadingModel::pbr;
   if (m.shading == ShadingModel::normal_mapped && !has_map)
     throw Error(where(scene, i) + ": shading normal_mapped needs a normal_map or a height_map");
-  if (m.shading != ShadingModel::normal_mapped && has_map)
-    throw Error(where(scene, i) + ": a normal or height map needs shading normal_mapped (the material says " +
+  if (!maps_allowed && has_map)
+    throw Error(where(scene, i) + ": a normal or height map needs shading normal_mapped or pbr (the material says " +
                 shading_model_name(m.shading) + ")");
+  if (m.shading != ShadingModel::pbr && (m.metallic_roughness || m.occlusion || m.emissive_map))
+    throw Error(where(scene, i) + ": a metallic_roughness, occlusion or emissive_map texture needs shading pbr (the "
+                "material says " + shading_model_name(m.shading) + ")");
 }
 
 // One object's assets as render() draws them, loaded through `textures`: its meshes, with
@@ -166,15 +182,16 @@ void check_material(const Scene& scene, std::size_t i) {
 // with the sampler that samples it. begin_render and prepare_scene both load with it.
 struct ObjectAssets {
   std::vector<std::shared_ptr<const Mesh>> meshes{};
-  std::shared_ptr<const Texture> base_color{}, normal_map{};
+  std::shared_ptr<const Texture> base_color{}, normal_map{}, metallic_roughness{}, occlusion{}, emissive{};
   SamplerState normal_sampler{};
 };
 
-ObjectAssets load_object(const Scene& scene, std::size_t i, TextureCache& textures, bool tangents_for_view) {
-  check_material(scene, i);
-  const MaterialDesc& m = scene.objects[i].material;
+ObjectAssets load_object(const Scene& scene, std::size_t i, const SceneObject& object,
+                         std::vector<std::shared_ptr<const Mesh>> meshes, TextureCache& textures, bool tangents_for_view) {
+  const MaterialDesc& m = object.material;
+  check_material(scene, i, m);
   ObjectAssets a;
-  a.meshes = load_meshes(scene, i);
+  a.meshes = std::move(meshes);
   if (m.base_color) a.base_color = textures.texture(scene, *m.base_color, ColorRole::color);
   if (m.normal_map) {
     a.normal_map = textures.texture(scene, *m.normal_map, ColorRole::data);
@@ -183,8 +200,12 @@ ObjectAssets load_object(const Scene& scene, std::size_t i, TextureCache& textur
     a.normal_map = textures.normal_map_from_heights(scene, *m.height_map, m.height_strength);
     a.normal_sampler = m.height_map->sampler;
   }
+  if (m.metallic_roughness) a.metallic_roughness = textures.texture(scene, *m.metallic_roughness, ColorRole::data);
+  if (m.occlusion) a.occlusion = textures.texture(scene, *m.occlusion, ColorRole::data);
+  if (m.emissive_map) a.emissive = textures.texture(scene, *m.emissive_map, ColorRole::color);
   // Tangents only where a normal map will use them (or a tangent view shows them).
-  if (m.shading == ShadingModel::normal_mapped || (tangents_for_view && a.normal_map)) {
+  const bool mapped = m.shading == ShadingModel::normal_mapped || (m.shading == ShadingModel::pbr && a.normal_map);
+  if (mapped || (tangents_for_view && a.normal_map)) {
     for (auto& mesh : a.meshes) {
       if (has_tangents(*mesh)) continue;
       Mesh copy = *mesh;
@@ -193,6 +214,39 @@ ObjectAssets load_object(const Scene& scene, std::size_t i, TextureCache& textur
     }
   }
   return a;
+}
+
+// What render() draws for scene object i: the object with all its meshes, or, for a mesh file
+// drawn with its own materials, a SceneObject for each mesh with the file's material (the scene's
+// overrides applied).
+struct ObjectPart {
+  std::shared_ptr<const SceneObject> owned{};  // null: the scene's object itself
+  std::vector<std::shared_ptr<const Mesh>> meshes{};
+};
+
+std::vector<ObjectPart> object_parts(const Scene& scene, std::size_t i, std::vector<std::string>& warnings) {
+  const SceneObject& object = scene.objects[i];
+  std::vector<FileMesh> meshes = load_meshes(scene, i, warnings);
+  std::vector<ObjectPart> parts;
+  if (!object.file_materials) {
+    ObjectPart p;
+    for (FileMesh& f : meshes) p.meshes.push_back(std::move(f.mesh));
+    parts.push_back(std::move(p));
+    return parts;
+  }
+  for (FileMesh& f : meshes) {
+    auto part = std::make_shared<SceneObject>(object);
+    char index[40];  // snprintf: GCC 12's -Wrestrict misfires on "..." + std::to_string
+    std::snprintf(index, sizeof index, "objects[%zu]", i);
+    part->name = (object.name.empty() ? std::string(index) : object.name) + " / " + f.material_name;
+    part->mesh = f.mesh;
+    part->file_materials = false;
+    part->material_overrides.clear();
+    part->material = std::move(*f.material);
+    override_material(part->material, object.material, object.material_overrides, where(scene, i));
+    parts.push_back(ObjectPart{std::move(part), {std::move(f.mesh)}});
+  }
+  return parts;
 }
 
 }  // namespace
@@ -215,14 +269,25 @@ std::unique_ptr<RenderJob> begin_render(const Scene& scene, const RenderOptions&
   const bool view_needs_tangents =
       options.view == View::tangents || options.view == View::bitangents || options.view == View::handedness;
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-    ObjectAssets a = load_object(scene, i, textures, view_needs_tangents);
-    PreparedObject o;
-    o.object = &scene.objects[i];
-    o.meshes = std::move(a.meshes);
-    if (a.base_color) o.base_color = Sampler2D{a.base_color.get(), scene.objects[i].material.base_color->sampler};
-    if (a.normal_map) o.normal_map = Sampler2D{a.normal_map.get(), a.normal_sampler};
-    job->draws_total += o.meshes.size();
-    job->objects.push_back(std::move(o));
+    for (ObjectPart& part : object_parts(scene, i, job->warnings)) {
+      const SceneObject& object = part.owned ? *part.owned : scene.objects[i];
+      ObjectAssets a = load_object(scene, i, object, std::move(part.meshes), textures, view_needs_tangents);
+      const MaterialDesc& m = object.material;
+      if (!part.owned && m.shading == ShadingModel::pbr && m.alpha_mode == AlphaMode::blend)
+        job->warnings.push_back(where(scene, i) + ": alpha_mode blend is drawn opaque (Glass has no blending yet)");
+      PreparedObject o;
+      o.object = &object;
+      o.index = i;
+      o.owned = std::move(part.owned);
+      o.meshes = std::move(a.meshes);
+      if (a.base_color) o.base_color = Sampler2D{a.base_color.get(), m.base_color->sampler};
+      if (a.normal_map) o.normal_map = Sampler2D{a.normal_map.get(), a.normal_sampler};
+      if (a.metallic_roughness) o.metallic_roughness = Sampler2D{a.metallic_roughness.get(), m.metallic_roughness->sampler};
+      if (a.occlusion) o.occlusion = Sampler2D{a.occlusion.get(), m.occlusion->sampler};
+      if (a.emissive) o.emissive = Sampler2D{a.emissive.get(), m.emissive_map->sampler};
+      job->draws_total += o.meshes.size();
+      job->objects.push_back(std::move(o));
+    }
   }
   for (auto& [key, texture] : textures.loaded) job->textures.push_back(texture);  // the samplers point into these
 
@@ -238,23 +303,34 @@ std::unique_ptr<RenderJob> begin_render(const Scene& scene, const RenderOptions&
 
 }  // namespace detail
 
-Scene prepare_scene(const Scene& scene) {
+Scene prepare_scene(const Scene& scene, std::vector<std::string>* warnings) {
   check_scene(scene);
   Scene prepared = scene;
   prepared.objects.clear();
   detail::TextureCache textures;
+  std::vector<std::string> ignored;
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-    // Tangents for every object with a map: the shading it has (check_material), or a tangent view.
-    const detail::ObjectAssets a = detail::load_object(scene, i, textures, true);
-    const SceneObject& object = scene.objects[i];
-    MaterialDesc m = object.material;
-    if (a.base_color) m.base_color->texture = a.base_color;
-    if (a.normal_map) {  // a height map's too: the normal map begin_render binds, with its sampler
-      m.normal_map = TextureSlot{.path = {}, .texture = a.normal_map, .sampler = a.normal_sampler};
-      m.height_map.reset();
+    for (detail::ObjectPart& part : detail::object_parts(scene, i, warnings ? *warnings : ignored)) {
+      const SceneObject& object = part.owned ? *part.owned : scene.objects[i];
+      // Tangents for every object with a map: the shading it has (check_material), or a tangent view.
+      const detail::ObjectAssets a = detail::load_object(scene, i, object, std::move(part.meshes), textures, true);
+      MaterialDesc m = object.material;
+      if (a.base_color) m.base_color->texture = a.base_color;
+      if (a.normal_map) {  // a height map's too: the normal map begin_render binds, with its sampler
+        m.normal_map = TextureSlot{.path = {}, .texture = a.normal_map, .sampler = a.normal_sampler, .origin = {}};
+        m.height_map.reset();
+      }
+      if (a.metallic_roughness) m.metallic_roughness->texture = a.metallic_roughness;
+      if (a.occlusion) m.occlusion->texture = a.occlusion;
+      if (a.emissive) m.emissive_map->texture = a.emissive;
+      for (const std::shared_ptr<const Mesh>& mesh : a.meshes)
+        prepared.objects.push_back(SceneObject{.name = object.name,
+                                               .mesh = mesh,
+                                               .transform = object.transform,
+                                               .material = m,
+                                               .file_materials = false,
+                                               .material_overrides = {}});
     }
-    for (const std::shared_ptr<const Mesh>& mesh : a.meshes)
-      prepared.objects.push_back(SceneObject{.name = object.name, .mesh = mesh, .transform = object.transform, .material = m});
   }
   return prepared;
 }
@@ -268,7 +344,7 @@ ObjectContext object_context(const RenderJob& job, std::size_t object, std::size
   const PreparedObject& o = job.objects[object];
   const mat4 model = o.object->transform.to_matrix();
   return ObjectContext{.object = *o.object,
-                       .index = int(object),
+                       .index = int(o.index),
                        .mesh = *o.meshes[mesh],
                        .model = model,
                        .view = job.view,
@@ -279,7 +355,10 @@ ObjectContext object_context(const RenderJob& job, std::size_t object, std::size
                        .lights = job.scene->lights,
                        .material = o.object->material.material,
                        .base_color = o.base_color,
-                       .normal_map = o.normal_map};
+                       .normal_map = o.normal_map,
+                       .metallic_roughness = o.metallic_roughness,
+                       .occlusion = o.occlusion,
+                       .emissive = o.emissive};
 }
 
 DrawOptions object_draw_options(RenderJob& job, std::size_t object) {
@@ -324,6 +403,8 @@ RenderResult finish_render(RenderJob& job) {
   r.stats = job.stats;
   r.trace = std::move(job.trace);
   r.variants = std::move(job.variants);
+  r.warnings = std::move(job.warnings);
+  for (const PreparedObject& o : job.objects) r.drawn.push_back(o.object->name);
   r.counters = counters() - job.counters_at_start;
   r.seconds = now_seconds() - job.start_seconds;
   return r;
@@ -337,7 +418,12 @@ Features features_of(const Scene& scene, const MaterialDesc& m) {
   Features f;
   f.model = m.shading;
   f.textured = m.base_color.has_value();
-  if (m.shading != ShadingModel::unlit) {
+  if (m.shading == ShadingModel::pbr) {
+    f.textured = m.base_color || m.metallic_roughness || m.occlusion || m.emissive_map;
+    f.normal_map = m.normal_map || m.height_map;
+    f.point_lights = !scene.lights.points.empty();
+    f.directional_lights = !scene.lights.directionals.empty();
+  } else if (m.shading != ShadingModel::unlit) {
     f.specular = m.material.specular_model != Specular::none && m.material.specular != vec3(0);
     f.point_lights = !scene.lights.points.empty();
     f.directional_lights = !scene.lights.directionals.empty();
@@ -357,6 +443,7 @@ void draw_scene_materials(detail::RenderJob& job) {
         case ShadingModel::gouraud: detail::draw_variant<ShadingModel::gouraud>(job, i, m, features); break;
         case ShadingModel::phong: detail::draw_variant<ShadingModel::phong>(job, i, m, features); break;
         case ShadingModel::normal_mapped: detail::draw_variant<ShadingModel::normal_mapped>(job, i, m, features); break;
+        case ShadingModel::pbr: detail::draw_variant<ShadingModel::pbr>(job, i, m, features); break;
       }
     }
   }
@@ -381,7 +468,8 @@ void draw_debug_view(detail::RenderJob& job, View view) {
       shader.mirror = glm::determinant(mat3(c.model)) < 0 ? -1.0f : 1.0f;
       shader.id_base = id_base;
       shader.lod_texture = c.base_color ? c.base_color : c.normal_map;
-      if (o.object->material.shading == ShadingModel::normal_mapped) shader.normal_map = c.normal_map;
+      if (o.object->material.shading == ShadingModel::normal_mapped || o.object->material.shading == ShadingModel::pbr)
+        shader.normal_map = c.normal_map;
       shader.convention = o.object->material.normal_map_convention;
       shader.overdraw = &overdraw;
       shader.overdraw_width = target.width();
@@ -456,6 +544,45 @@ RenderResult render_outputs(const Scene& scene, const RenderOptions& options) {
   }
   if (!first) throw Error((scene.source_name.empty() ? std::string("scene") : scene.source_name) + ": no outputs to render");
   return std::move(*first);
+}
+
+}  // namespace glass
+
+namespace glass {
+
+PbrMaps pbr_maps(const ObjectContext& c) {
+  const MaterialDesc& m = c.object.material;
+  PbrMaps maps;
+  if (c.base_color) maps.base_color = *c.base_color;
+  if (c.metallic_roughness) maps.metallic_roughness = *c.metallic_roughness;
+  if (c.occlusion) maps.occlusion = *c.occlusion;
+  if (c.emissive) maps.emissive = *c.emissive;
+  if (c.normal_map) maps.normal = *c.normal_map;
+  maps.normal_scale = m.normal_scale;
+  maps.occlusion_strength = m.occlusion_strength;
+  maps.convention = m.normal_map_convention;
+  return maps;
+}
+
+PbrShader pbr_shader(const ObjectContext& c) {
+  const MaterialDesc& m = c.object.material;
+  PbrShader s;
+  s.model = c.model;
+  s.view_projection = c.view_projection;
+  s.normals = c.normals;
+  s.mirror = glm::determinant(mat3(c.model)) < 0 ? -1.0f : 1.0f;
+  s.lights = &c.lights;
+  s.material = PbrMaterial{.base_color = m.material.diffuse,
+                           .metallic = m.metallic,
+                           .roughness = m.roughness,
+                           .occlusion = 1.0f,
+                           .emissive = m.emissive};
+  s.maps = pbr_maps(c);
+  s.opacity = m.opacity;
+  s.alpha_cutoff = m.alpha_mode == AlphaMode::mask ? m.alpha_cutoff : -1.0f;
+  s.two_sided = m.cull == Cull::none;
+  s.eye = c.eye;
+  return s;
 }
 
 }  // namespace glass

@@ -21,6 +21,7 @@
 #include "../pipeline/render_target.hpp"
 #include "../pipeline/stats.hpp"
 #include "../pipeline/trace.hpp"
+#include "../shading/shaders/pbr.hpp"
 #include "../texture/image.hpp"
 #include "scene.hpp"
 
@@ -50,7 +51,13 @@ struct ObjectContext {
   const Lights& lights;
   Material material{};
   std::optional<Sampler2D> base_color{}, normal_map{};  // bound when the material has them
+  std::optional<Sampler2D> metallic_roughness{}, occlusion{}, emissive{};  // pbr's, when it has them
 };
+
+// The reference pbr shader for an object whose material is shading pbr (as render() draws it,
+// through PbrSceneShader's variants, bit for bit): its factors, textures, alpha and sidedness.
+PbrShader pbr_shader(const ObjectContext& c);
+PbrMaps pbr_maps(const ObjectContext& c);  // its textures
 
 struct RenderResult {
   Image image{};                    // linear RGBA, width x height of the output
@@ -58,6 +65,11 @@ struct RenderResult {
   SimulationCounters counters{};    // what was simulated, across the whole render (loading included)
   std::optional<PixelTrace> trace{};
   std::vector<std::string> variants{};  // the shader variant each object used, e.g. "phong+texture+point"
+  // The name of each object drawn, in the order of `variants` (a pass after another, as the
+  // wireframe view's, starts again): a mesh file drawn with its own materials is one object a
+  // material, named "<object> / <material>".
+  std::vector<std::string> drawn{};
+  std::vector<std::string> warnings{};  // what loading the mesh files and their materials let pass, each once
   double seconds = 0;             // wall time of the render, loading included
 };
 
@@ -72,22 +84,28 @@ RenderResult render_outputs(const Scene& scene, const RenderOptions& options = {
 
 // The scene with what render() reads from files or makes before drawing made once: every mesh
 // in memory (a mesh file of several meshes becomes one object per mesh, each with the object's
-// name, transform and material), every texture loaded, each height map turned into its normal
+// name and transform, and its material: the object's, or with file_materials the file's, resolved), every texture loaded, each height map turned into its normal
 // map, the tangents of every object with a map generated. render() of the prepared scene gives
 // the same image, statistics and traces as of the scene, with any options; only the counters of
 // what preparing did (tangent frames, mip levels) and the variants' count (one per object) differ.
 // glass view prepares a scene once per load of its file, then renders it every frame.
 // Throws glass::Error as render() would for a file that cannot be read or a bad material.
-Scene prepare_scene(const Scene& scene);
+// `warnings`, if given, receives what render() would report in RenderResult::warnings.
+Scene prepare_scene(const Scene& scene, std::vector<std::string>* warnings = nullptr);
 
 // The pieces render() and render_with() share: options checked, assets loaded, the target
 // made; then one draw per object mesh; then the resolve and the statistics.
 namespace detail {
 
+// What render() draws for a scene object: the object with its meshes, or, for a mesh file drawn
+// with its own materials, one of these for each mesh of the file, `object` a SceneObject of that
+// mesh and its material (owned here).
 struct PreparedObject {
   const SceneObject* object = nullptr;
+  std::size_t index = 0;  // in scene.objects
+  std::shared_ptr<const SceneObject> owned{};
   std::vector<std::shared_ptr<const Mesh>> meshes{};  // a file may hold several
-  std::optional<Sampler2D> base_color{}, normal_map{};
+  std::optional<Sampler2D> base_color{}, normal_map{}, metallic_roughness{}, occlusion{}, emissive{};
 };
 
 struct RenderJob {
@@ -103,6 +121,7 @@ struct RenderJob {
   std::optional<PixelTrace> trace{};
   DrawStats stats{};
   std::vector<std::string> variants{};
+  std::vector<std::string> warnings{};
   SimulationCounters counters_at_start{};
   double start_seconds = 0;
   std::size_t draws_done = 0, draws_total = 0;

@@ -1,6 +1,6 @@
 // render()'s compile-time dispatch: a material's runtime Features to the one SceneShader<F>
 // instantiation that has exactly them. One translation unit per shading model
-// (render_variants_<model>.cpp) instantiates that model's variants, so the 34 variants
+// (render_variants_<model>.cpp) instantiates that model's variants, so the 34 variants (and pbr's 16)
 // compile in parallel rather than in one long file.
 #pragma once
 
@@ -26,21 +26,26 @@ template <>
 void draw_variant<ShadingModel::phong>(RenderJob& job, std::size_t object, std::size_t mesh, const Features& features);
 template <>
 void draw_variant<ShadingModel::normal_mapped>(RenderJob& job, std::size_t object, std::size_t mesh, const Features& features);
+template <>
+void draw_variant<ShadingModel::pbr>(RenderJob& job, std::size_t object, std::size_t mesh, const Features& features);
+
+// next(std::true_type{}) or next(std::false_type{}): a runtime bool to a compile-time one.
+template <class Next>
+void branch(bool v, Next&& next) {
+  if (v) next(std::true_type{});
+  else next(std::false_type{});
+}
 
 // fn(std::integral_constant<Features, F>{}) for the F equal to `f`, with f.model == M. Unlit
 // variants have no specular term and no lights, so those combinations are not compiled.
 template <ShadingModel M, class Fn>
 void with_variant(const Features& f, Fn&& fn) {
-  const auto pick = [](bool v, auto&& next) {
-    if (v) next(std::true_type{});
-    else next(std::false_type{});
-  };
-  pick(f.textured, [&](auto textured) {
-    pick(f.specular, [&](auto specular) {
-      pick(f.point_lights, [&](auto points) {
-        pick(f.directional_lights, [&](auto directionals) {
+  branch(f.textured, [&](auto textured) {
+    branch(f.specular, [&](auto specular) {
+      branch(f.point_lights, [&](auto points) {
+        branch(f.directional_lights, [&](auto directionals) {
           constexpr Features F{M, decltype(textured)::value, decltype(specular)::value, decltype(points)::value,
-                               decltype(directionals)::value};
+                               decltype(directionals)::value, false};
           if constexpr (M != ShadingModel::unlit || (!F.specular && !F.point_lights && !F.directional_lights))
             fn(std::integral_constant<Features, F>{});
         });

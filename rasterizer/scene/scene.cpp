@@ -61,6 +61,7 @@ const char* shading_model_name(ShadingModel model) {
     case ShadingModel::gouraud: return "gouraud";
     case ShadingModel::phong: return "phong";
     case ShadingModel::normal_mapped: return "normal_mapped";
+    case ShadingModel::pbr: return "pbr";
   }
   return "?";
 }

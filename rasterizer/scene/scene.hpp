@@ -34,7 +34,8 @@ struct ShapeQuad {};
 struct ShapeSphere { int segments = 32, rings = 16; float radius = 1.0f; };
 struct ShapePlane { int nx = 1, nz = 1; float half_extent = 1.0f; };
 struct ShapeTorus { float major = 1.0f, minor = 0.35f; int segments = 48, sides = 24; };
-// A mesh file: .obj (load_obj) or .gltf/.glb (load_gltf); every mesh in it, with the object's material.
+// A mesh file: .obj (load_obj) or .gltf/.glb (load_gltf); every mesh in it, drawn with the object's
+// material, or with the file's own materials when the object says so (SceneObject::file_materials).
 struct MeshFile { std::filesystem::path path{}; };
 
 using MeshSource =
@@ -47,6 +48,14 @@ enum class ShadingModel {
   gouraud,        // lit at the vertices, the light interpolated
   phong,          // normal interpolated, lit per fragment
   normal_mapped,  // Phong with the normal from a normal (or height) map in tangent space
+  pbr,            // glTF's metallic-roughness BRDF (shading/pbr.hpp), per fragment; a normal map optional
+};
+
+// What a pbr material's alpha (opacity × the base-colour texel's alpha) does, as glTF's alphaMode:
+enum class AlphaMode {
+  opaque,  // ignored: every fragment is drawn, alpha 1
+  mask,    // a fragment whose alpha is below alpha_cutoff is discarded; the others are opaque
+  blend,   // Glass has no blending yet: drawn as opaque, and render() warns (RenderResult::warnings)
 };
 
 // A texture a material uses: a file (loaded sRGB for colour, linear for data), or one in memory.
@@ -54,18 +63,31 @@ struct TextureSlot {
   std::filesystem::path path{};
   std::shared_ptr<const Texture> texture{};  // used instead of `path` when set
   SamplerState sampler{};
+  std::string origin{};  // who names it, for messages (a file's material: "model.obj: material 'stone', map_Kd")
 };
 
 struct MaterialDesc {
   ShadingModel shading = ShadingModel::phong;
-  Material material{};                      // diffuse, specular, shininess; specular_model none: no specular
-  std::optional<TextureSlot> base_color{};  // multiplies the diffuse colour
-  std::optional<TextureSlot> normal_map{};  // tangent-space normals (requires shading normal_mapped)
+  Material material{};                      // diffuse (pbr: the base colour), specular, shininess; specular_model none: no specular
+  std::optional<TextureSlot> base_color{};  // multiplies the diffuse colour (loaded sRGB)
+  std::optional<TextureSlot> normal_map{};  // tangent-space normals (requires shading normal_mapped or pbr)
   NormalMapConvention normal_map_convention = NormalMapConvention::opengl;
   std::optional<TextureSlot> height_map{};  // bump map: converted once to a normal map (height_to_normal_map)
   float height_strength = 1.0f;           // height_to_normal_map's strength
   TangentMethod tangents = TangentMethod::lecture;  // when the mesh has none and the material needs them
   Cull cull = Cull::none;
+  // The rest is glTF's metallic-roughness material, read by shading pbr only (render() refuses its
+  // textures on another model). Factors are multiplied by their textures' texels.
+  float metallic = 1.0f, roughness = 1.0f;           // glTF's defaults: a rough metal
+  std::optional<TextureSlot> metallic_roughness{};   // data: G scales roughness, B metallic
+  std::optional<TextureSlot> occlusion{};            // data: R, on the ambient term only
+  float occlusion_strength = 1.0f;                   // occlusion = 1 + strength · (R − 1)
+  vec3 emissive{0, 0, 0};                            // linear, added as it is
+  std::optional<TextureSlot> emissive_map{};         // sRGB, multiplies emissive
+  float normal_scale = 1.0f;                         // the decoded normal's x and y times this, renormalised
+  float opacity = 1.0f;                              // the base colour's alpha (glTF baseColorFactor.a, OBJ d)
+  AlphaMode alpha_mode = AlphaMode::opaque;
+  float alpha_cutoff = 0.5f;                         // AlphaMode::mask's threshold
 };
 
 // Model transform: matrix, when set; otherwise T · Rz · Ry · Rx · S (rotations in degrees,
@@ -90,6 +112,12 @@ struct SceneObject {
   MeshSource mesh = ShapeCube{};
   Transform transform{};
   MaterialDesc material{};
+  // A mesh file's own materials, one per glTF primitive or OBJ material group (materials.hpp tells
+  // how each is read), instead of `material`. A scene file sets it for a mesh file that gives no
+  // material, or "material": "from_file". Then `material_overrides` names the keys of `material`
+  // (scene-file spellings, e.g. "shading", "roughness", "cull") that replace the file's, key by key.
+  bool file_materials = false;
+  std::vector<std::string> material_overrides{};
 };
 
 // What an image shows: the shaded colour, or one of the debug views.

@@ -9,6 +9,8 @@
 // Lines and columns count from 1; a column counts characters (UTF-8 code points), not bytes.
 #include "scene_file.hpp"
 
+#include "file_materials.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -520,7 +522,29 @@ class Parser {
     if (j.contains("name")) o.name = read_string(j["name"], path_member(path, "name"));
     o.mesh = read_mesh(j["mesh"], path_member(path, "mesh"));
     if (j.contains("transform")) o.transform = read_transform(j["transform"], path_member(path, "transform"));
-    if (j.contains("material")) o.material = read_material(j["material"], path_member(path, "material"));
+    // A mesh file's own materials: with no material, "material": "from_file", or an object with
+    // "from_file": true whose other keys override the file's.
+    const bool mesh_file = std::holds_alternative<MeshFile>(o.mesh);
+    const std::string mp = path_member(path, "material");
+    if (!j.contains("material")) {
+      o.file_materials = mesh_file;
+    } else if (j["material"].is_string()) {
+      if (j["material"].get<std::string>() != "from_file")
+        fail(mp, "expected a material object or \"from_file\", got " + describe(j["material"]));
+      if (!mesh_file) fail(mp, "\"from_file\" needs a mesh file: the mesh is a shape");
+      o.file_materials = true;
+    } else {
+      const json& m = j["material"];
+      const bool from_file = m.is_object() && m.contains("from_file") &&
+                             read_bool(m["from_file"], path_member(mp, "from_file"));
+      if (from_file && !mesh_file) fail(path_member(mp, "from_file"), "needs a mesh file: the mesh is a shape");
+      o.material = read_material(m, mp, from_file);
+      if (from_file) {
+        o.file_materials = true;
+        for (const char* key : material_keys())
+          if (m.contains(key)) o.material_overrides.push_back(key);
+      }
+    }
     return o;
   }
 
@@ -626,7 +650,10 @@ class Parser {
       {"gouraud", ShadingModel::gouraud},
       {"phong", ShadingModel::phong},
       {"normal_mapped", ShadingModel::normal_mapped},
+      {"pbr", ShadingModel::pbr},
   };
+  static constexpr std::pair<const char*, AlphaMode> kAlphaModes[] = {
+      {"opaque", AlphaMode::opaque}, {"mask", AlphaMode::mask}, {"blend", AlphaMode::blend}};
   static constexpr std::pair<const char*, Specular> kSpeculars[] = {
       {"none", Specular::none}, {"phong", Specular::phong}, {"blinn_phong", Specular::blinn_phong}};
   static constexpr std::pair<const char*, NormalMapConvention> kConventions[] = {
@@ -655,12 +682,17 @@ class Parser {
                                                             {"triangle_ids", View::triangle_ids},
                                                             {"wireframe", View::wireframe}};
 
-  MaterialDesc read_material(const json& j, const std::string& path) const {
+  // `from_file`: the keys override a mesh file's materials, so the checks of a whole material wait
+  // for render(), which applies them to the file's.
+  MaterialDesc read_material(const json& j, const std::string& path, bool from_file = false) const {
     require_object(j, path,
-                   {"shading", "diffuse", "specular", "shininess", "specular_model", "base_color", "normal_map",
-                    "normal_map_convention", "height_map", "height_strength", "tangents", "cull"});
+                   {"from_file", "shading", "diffuse", "specular", "shininess", "specular_model", "base_color",
+                    "normal_map", "normal_map_convention", "height_map", "height_strength", "tangents", "cull",
+                    "metallic", "roughness", "metallic_roughness", "occlusion", "occlusion_strength", "emissive",
+                    "emissive_map", "normal_scale", "opacity", "alpha_mode", "alpha_cutoff"});
     MaterialDesc m;
     const auto member = [&](const char* key) { return path_member(path, key); };
+    const auto unit = [&](const char* key) { return read_float(j[key], member(key), 0, 1, "0 to 1"); };
     if (j.contains("shading")) m.shading = read_enum(j["shading"], member("shading"), kShadingModels);
     if (j.contains("diffuse")) m.material.diffuse = read_color(j["diffuse"], member("diffuse"));
     if (j.contains("specular")) m.material.specular = read_color(j["specular"], member("specular"));
@@ -676,13 +708,33 @@ class Parser {
     if (j.contains("height_strength")) m.height_strength = read_float(j["height_strength"], member("height_strength"));
     if (j.contains("tangents")) m.tangents = read_enum(j["tangents"], member("tangents"), kTangentMethods);
     if (j.contains("cull")) m.cull = read_enum(j["cull"], member("cull"), kCulls);
+    if (j.contains("metallic")) m.metallic = unit("metallic");
+    if (j.contains("roughness")) m.roughness = unit("roughness");
+    if (j.contains("metallic_roughness"))
+      m.metallic_roughness = read_texture(j["metallic_roughness"], member("metallic_roughness"));
+    if (j.contains("occlusion")) m.occlusion = read_texture(j["occlusion"], member("occlusion"));
+    if (j.contains("occlusion_strength")) m.occlusion_strength = unit("occlusion_strength");
+    if (j.contains("emissive")) m.emissive = read_color(j["emissive"], member("emissive"));
+    if (j.contains("emissive_map")) m.emissive_map = read_texture(j["emissive_map"], member("emissive_map"));
+    if (j.contains("normal_scale")) m.normal_scale = read_float(j["normal_scale"], member("normal_scale"), -1e6, 1e6, "-1e6 to 1e6");
+    if (j.contains("opacity")) m.opacity = unit("opacity");
+    if (j.contains("alpha_mode")) m.alpha_mode = read_enum(j["alpha_mode"], member("alpha_mode"), kAlphaModes);
+    if (j.contains("alpha_cutoff")) m.alpha_cutoff = unit("alpha_cutoff");
+    if (from_file) return m;
 
-    // A map only the normal-mapping shader reads is a mistake anywhere else, and that shader
-    // needs a map.
+    // A map only the normal-mapping shaders read is a mistake anywhere else, and normal_mapped
+    // needs a map; pbr's own keys need pbr.
+    const bool pbr = m.shading == ShadingModel::pbr;
     const std::string shading = std::string("shading is ") + detail::in_quotes(shading_model_name(m.shading));
     for (const char* key : {"normal_map", "height_map"})
-      if (j.contains(key) && m.shading != ShadingModel::normal_mapped)
-        fail_key(path, key, detail::in_quotes(key) + " needs \"shading\": \"normal_mapped\" (" + shading + ")");
+      if (j.contains(key) && m.shading != ShadingModel::normal_mapped && !pbr)
+        fail_key(path, key, detail::in_quotes(key) + " needs \"shading\": \"normal_mapped\" or \"pbr\" (" + shading + ")");
+    for (const char* key : {"metallic", "roughness", "metallic_roughness", "occlusion", "occlusion_strength", "emissive",
+                            "emissive_map", "normal_scale", "opacity", "alpha_mode", "alpha_cutoff"})
+      if (j.contains(key) && !pbr) fail_key(path, key, detail::in_quotes(key) + " needs \"shading\": \"pbr\" (" + shading + ")");
+    for (const char* key : {"specular", "shininess", "specular_model"})
+      if (j.contains(key) && pbr)
+        fail_key(path, key, detail::in_quotes(key) + " is Blinn-Phong's; pbr's highlight comes from 'metallic' and 'roughness'");
     if (m.shading == ShadingModel::normal_mapped && !m.normal_map && !m.height_map)
       fail(member("shading"), "'normal_mapped' needs a 'normal_map' or a 'height_map'");
     if (m.normal_map && m.height_map) fail_key(path, "height_map", "give a 'normal_map' or a 'height_map', not both");
@@ -690,6 +742,8 @@ class Parser {
       fail_key(path, "normal_map_convention", "'normal_map_convention' applies to a 'normal_map', and there is none");
     if (j.contains("height_strength") && !m.height_map)
       fail_key(path, "height_strength", "'height_strength' applies to a 'height_map', and there is none");
+    if (j.contains("alpha_cutoff") && m.alpha_mode != AlphaMode::mask)
+      fail_key(path, "alpha_cutoff", "'alpha_cutoff' applies to \"alpha_mode\": \"mask\"");
     return m;
   }
 
@@ -812,6 +866,9 @@ Scene parse_scene(const std::string& text, const std::string& name, const std::f
 
 Scene load_scene(const std::filesystem::path& path) {
   const std::string name = path.string();
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  if (ext == ".obj" || ext == ".gltf" || ext == ".glb") return model_scene(path);
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw Error(name + ": is a folder, not a scene file");
   const std::uintmax_t size = std::filesystem::file_size(path, ec);

@@ -9,6 +9,10 @@
 //   specular             the specular lobe (a material with specular 0 or Specular::none has none)
 //   point_lights         the loop over point lights
 //   directional_lights   the loop over directional lights
+//   normal_map           pbr only: tangents interpolated, the normal read from the normal map
+//
+// The pbr model's variants are PbrSceneShader<F> (scene/pbr_scene_shader.hpp); the others are
+// SceneShader<F> below.
 //
 // Each variant computes what the matching hand-written shader computes, operation for
 // operation, so their images are the same bit for bit (tests/render_test.cpp): Phong as
@@ -42,6 +46,7 @@ struct Features {
   bool specular = false;
   bool point_lights = false;
   bool directional_lights = false;
+  bool normal_map = false;  // pbr only (scene/pbr_scene_shader.hpp): the tangent frame and the normal map
   friend constexpr bool operator==(const Features&, const Features&) = default;
 };
 

@@ -99,18 +99,25 @@ inline vec3 pbr_brdf(const PbrMaterial& material, vec3 n, vec3 l, vec3 v) {
 
 // The colour leaving surface point p with unit normal n towards `eye`:
 // emissive + ambient · base · occlusion + Σ lights E · f(l, v) · (n·l), attenuated as shade() does.
+// Points / Directionals false leave that loop out (the scene layer's variants, scene/pbr_scene_shader.hpp):
+// for lights that exist, the same sum in the same order.
+template <bool Points = true, bool Directionals = true>
 inline vec3 pbr_shade(const Lights& lights, const PbrMaterial& material, vec3 p, vec3 n, vec3 eye) {
   const vec3 v = safe_normalize(eye - p, n);
   const PbrMaterial m = clamped(material);
   vec3 c = m.emissive + lights.ambient * m.base_color * m.occlusion;
   const auto add = [&](vec3 l, vec3 irradiance) { c += irradiance * pbr_brdf(m, n, l, v) * std::max(glm::dot(n, l), 0.0f); };
-  for (const PointLight& light : lights.points) {
-    const vec3 to_light = light.position - p;
-    const float d = glm::length(to_light);
-    if (!(d > 0)) continue;
-    add(safe_normalize(to_light), light.color * attenuation(light, d));
+  if constexpr (Points) {
+    for (const PointLight& light : lights.points) {
+      const vec3 to_light = light.position - p;
+      const float d = glm::length(to_light);
+      if (!(d > 0)) continue;
+      add(safe_normalize(to_light), light.color * attenuation(light, d));
+    }
   }
-  for (const DirectionalLight& light : lights.directionals) add(safe_normalize(-light.direction), light.color);
+  if constexpr (Directionals) {
+    for (const DirectionalLight& light : lights.directionals) add(safe_normalize(-light.direction), light.color);
+  }
   return c;
 }
 

@@ -6,6 +6,7 @@
 //   glass render scene.json --stats          what the pipeline did, the shader variants, the time
 //   glass render scene.json --trace-pixel 320,240 --trace-json trace.json
 //   glass render scene.json --eye 0,1,3 --target 0,0,0   another camera position (as glass view prints)
+//   glass render model.glb                   a mesh file with its own materials, framed, lit (model_scene)
 //   glass views                              the debug views, one a line
 //   glass view scene.json                    a window onto it (view.hpp): orbit, views, screenshots
 //
@@ -204,7 +205,7 @@ std::string image_size(const glass::Image& image, int samples) {
 
 // --stats: DrawStats and SimulationCounters as a table, with the names operator<< uses.
 // `image`: which image the numbers are of (render_outputs returns one render's).
-void print_stats(const glass::Scene& scene, const glass::RenderResult& r, int samples, const fs::path& image) {
+void print_stats(const glass::RenderResult& r, int samples, const fs::path& image) {
   const auto row = [](const char* name, std::uint64_t value) {
     std::printf("  %-28s %12llu\n", name, static_cast<unsigned long long>(value));
   };
@@ -217,8 +218,8 @@ void print_stats(const glass::Scene& scene, const glass::RenderResult& r, int sa
   for (const auto& [name, member] : glass::kCounterFields) row(name, r.counters.*member);
   std::printf("shader variants\n");
   for (std::size_t i = 0; i < r.variants.size(); ++i) {
-    std::string name = i < scene.objects.size() ? scene.objects[i].name : std::string();
-    if (name.empty()) name = "object " + std::to_string(i);
+    std::string name = r.drawn.empty() ? std::string() : r.drawn[i % r.drawn.size()];
+    if (name.empty()) name = "object " + std::to_string(i % std::max<std::size_t>(r.drawn.size(), 1));
     std::printf("  %-28s %s\n", name.c_str(), r.variants[i].c_str());
   }
   std::printf("time (loading included) %19.3f s\n", r.seconds);
@@ -292,6 +293,8 @@ int run_render(const RenderArgs& args) {
     write_file_atomically(args.trace_json, result.trace->to_json());
   }
 
+  if (!args.quiet)
+    for (const std::string& w : result.warnings) std::fprintf(stderr, "glass: warning: %s\n", w.c_str());
   if (!args.quiet) {
     const std::string size = image_size(result.image, samples);
     if (one_image) {
@@ -315,7 +318,7 @@ int run_render(const RenderArgs& args) {
           break;
         }
     }
-    print_stats(scene, result, samples, of);
+    print_stats(result, samples, of);
   }
   if (!args.trace_pixel.empty()) {
     if (!result.trace) throw glass::Error("render() returned no trace of pixel " + args.trace_pixel);
@@ -346,7 +349,9 @@ int main(int argc, char** argv) {
 
   RenderArgs args;
   CLI::App* render = app.add_subcommand("render", "Render a scene file (none: the showcase)");
-  render->add_option("scene", args.scene, "Scene file (.json; see examples/scenes/README.md)")->type_name("FILE");
+  render->add_option("scene", args.scene,
+                     "Scene file (.json; see examples/scenes/README.md), or a mesh file (.obj, .gltf, .glb) to look at "
+                     "as its author made it")->type_name("FILE");
   render->add_option("-o,--output", args.output, "Write one image here (.png, .jpg, .tga, .bmp, .exr, .tif)")
       ->type_name("FILE")
       ->check(image_path_check());
@@ -388,11 +393,11 @@ int main(int argc, char** argv) {
   render->add_option("--rasterizer", args.rasterizer, "halfspace (the default) or scanline; the image is the same")
       ->type_name("NAME")
       ->check(rasterizer_check());
-  render->add_flag("-q,--quiet", args.quiet, "No progress bar, no 'wrote' lines");
+  render->add_flag("-q,--quiet", args.quiet, "No progress bar, no 'wrote' lines, no warnings");
   CLI::App* views = app.add_subcommand("views", "List the debug views (for --view)");
   ViewArgs view_args;
   CLI::App* view = app.add_subcommand("view", "Open a window onto a scene (none: the showcase): orbit, switch, click a pixel for its history");
-  view->add_option("scene", view_args.scene, "Scene file (.json)")->type_name("FILE");
+  view->add_option("scene", view_args.scene, "Scene file (.json), or a mesh file (.obj, .gltf, .glb) to look at")->type_name("FILE");
   std::string view_size;
   view->add_option("--size", view_size, "Window size, overriding the scene's (e.g. 960x540)")
       ->type_name("WxH")
@@ -404,6 +409,7 @@ int main(int argc, char** argv) {
       "With no command, renders the built-in showcase into out/showcase.png.\n"
       "Examples:\n"
       "  glass render examples/scenes/minimal.json -o cube.png --size 800x600 --samples 4\n"
+      "  glass render model.glb                (a mesh file, as its author made it)\n"
       "  glass render scene.json --view normals --stats\n"
       "  glass render scene.json --trace-pixel 320,240 --trace-json trace.json\n"
       "glass render --help lists the render options.");

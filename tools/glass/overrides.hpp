@@ -3,6 +3,7 @@
 // a screenshot's printed `glass render` command gives its bits.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <optional>
 #include <string>
@@ -14,9 +15,9 @@
 
 namespace glass_cli {
 
-inline constexpr std::array<glass::ShadingModel, 5> kShadingModels{glass::ShadingModel::unlit, glass::ShadingModel::flat,
-                                                                    glass::ShadingModel::gouraud, glass::ShadingModel::phong,
-                                                                    glass::ShadingModel::normal_mapped};
+inline constexpr std::array<glass::ShadingModel, 6> kShadingModels{
+    glass::ShadingModel::unlit, glass::ShadingModel::flat,          glass::ShadingModel::gouraud,
+    glass::ShadingModel::phong, glass::ShadingModel::normal_mapped, glass::ShadingModel::pbr};
 inline constexpr std::array<std::string_view, 4> kFilters{"nearest", "bilinear", "trilinear", "anisotropic"};
 // RenderOptions::rasterizer by name, in the order glass view's key cycles them.
 inline constexpr std::array<std::pair<std::string_view, glass::Rasterizer>, 2> kRasterizers{
@@ -49,15 +50,31 @@ inline std::optional<glass::ShadingModel> parse_shading(std::string_view name) {
 }
 
 // Every object drawn with `model`. normal_mapped applies to the objects with a normal or height
-// map, which keep it; the others are drawn with phong. Any other model drops an object's maps
-// (a map needs normal_mapped shading).
+// map, which keep it; the others are drawn with phong. pbr keeps the maps. Any other model drops an
+// object's maps (a map needs normal_mapped or pbr shading). An object drawn with its mesh file's
+// materials gets the model as an override of "shading" (file_materials.hpp drops what it cannot use).
 inline void override_shading(glass::Scene& scene, const glass::Scene& loaded, glass::ShadingModel model) {
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-    glass::MaterialDesc& m = scene.objects[i].material;
+    glass::SceneObject& object = scene.objects[i];
+    glass::MaterialDesc& m = object.material;
     const glass::MaterialDesc& original = loaded.objects[i].material;
+    if (object.file_materials) {
+      object.material_overrides = loaded.objects[i].material_overrides;
+      if (std::find(object.material_overrides.begin(), object.material_overrides.end(), "shading") ==
+          object.material_overrides.end())
+        object.material_overrides.push_back("shading");
+      m.shading = model;
+      continue;
+    }
     const bool has_map = original.normal_map || original.height_map;
     m.normal_map = original.normal_map, m.height_map = original.height_map;
-    if (model == glass::ShadingModel::normal_mapped && has_map) {
+    // pbr's own textures (a prepared glTF material's) only under pbr.
+    m.metallic_roughness = original.metallic_roughness, m.occlusion = original.occlusion;
+    m.emissive_map = original.emissive_map;
+    if (model != glass::ShadingModel::pbr) m.metallic_roughness.reset(), m.occlusion.reset(), m.emissive_map.reset();
+    if (model == glass::ShadingModel::pbr) {
+      m.shading = model;
+    } else if (model == glass::ShadingModel::normal_mapped && has_map) {
       m.shading = model;
     } else {
       m.shading = model == glass::ShadingModel::normal_mapped ? glass::ShadingModel::phong : model;
