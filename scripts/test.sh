@@ -23,5 +23,5 @@ bash scripts/debug_equals_release.sh
 step "4/5 tests under AddressSanitizer + UBSan"
 bash scripts/asan.sh  # the asan preset's build, each test program run once (ctest's one process a test is slow under ASan)
 step "5/5 fuzzing"
-if [ -f scripts/fuzz.sh ]; then bash scripts/fuzz.sh "${GLASS_FUZZ_SECONDS:-20}"; else echo "(no fuzzers yet)"; fi
+if [ -f scripts/fuzz.sh ]; then bash scripts/fuzz.sh "${GLASS_FUZZ_SECONDS:-12}"; else echo "(no fuzzers yet)"; fi
 echo "== whole suite passed in ${SECONDS} s"

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <glass.hpp>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "gltf_asset.hpp"
@@ -398,6 +399,64 @@ TEST(FileMaterials, GltfSamplersMapToSamplerStates) {
   EXPECT_TRUE(contains(error_of([] { gltf_sampler(10497, 10497, -1, 1, "s"); }), "s: minFilter 1 is not a glTF filter"));
 }
 
+// KHR_texture_transform: read per texture, mapped into Glass's uv space, applied by the pbr shader.
+TEST(FileMaterials, KhrTextureTransformIsReadAndApplied) {
+  // The map in Glass's uv space is F·M·F, F(u, v) = (u, 1 − v): checked against that composition
+  // in double, M = T·R·S with R's rows (cos, sin), (−sin, cos) (the direction the gallery's
+  // TextureTransformTest marks green).
+  const auto reference = [](vec2 offset, double rotation, vec2 scale, vec2 uv) {
+    const double u = uv.x, v = 1.0 - uv.y;                                    // F
+    const double su = scale.x * u, sv = scale.y * v;                           // S
+    const double ru = std::cos(rotation) * su + std::sin(rotation) * sv;       // R: rows (c, s), (−s, c)
+    const double rv = -std::sin(rotation) * su + std::cos(rotation) * sv;
+    return glm::dvec2(ru + offset.x, 1.0 - (rv + offset.y));                   // T, then F
+  };
+  for (const auto& [offset, rotation, scale] : std::vector<std::tuple<vec2, float, vec2>>{
+           {{0.5f, 0}, 0, {1, 1}}, {{0, 0.5f}, 0, {1, 1}}, {{0, 0}, 0.39269908f, {1, 1}},
+           {{0, 0}, 0, {1.5f, 1.5f}}, {{-0.2f, -0.1f}, 0.3f, {1.5f, 1.5f}}, {{0.25f, 2}, -2.5f, {-3, 0.5f}}})
+    for (const vec2 uv : {vec2(0, 0), vec2(1, 0), vec2(0.3f, 0.8f), vec2(-1.5f, 2.25f)}) {
+      const vec2 got = gltf_uv_transform(offset, rotation, scale).apply(uv);
+      const glm::dvec2 want = reference(offset, rotation, scale, uv);
+      EXPECT_NEAR(got.x, want.x, 1e-5) << rotation;
+      EXPECT_NEAR(got.y, want.y, 1e-5) << rotation;
+    }
+  const UvTransform v_offset = gltf_uv_transform({0, 0.5f}, 0, {1, 1});  // exact: half a picture down in glTF is down in Glass
+  EXPECT_EQ(v_offset.linear, glm::mat2(1.0f));
+  EXPECT_EQ(v_offset.offset, vec2(0, -0.5f));
+  EXPECT_TRUE(gltf_uv_transform({0, 0}, 0, {1, 1}).identity());
+
+  // A quad whose texture is red on the left, green on the right, clamped and nearest: offset by
+  // half the picture in u, its left half reads green; without the extension, red.
+  Image two(2, 1);
+  two.at(0, 0) = vec4(1, 0, 0, 1), two.at(1, 0) = vec4(0, 1, 0, 1);
+  save_image(dir() / "red_green.png", two);
+  const auto quad_file = [](const std::string& name, const std::string& transform) {
+    Asset a;
+    a.prims = {gltf_quad(0)};
+    a.materials = R"([{"pbrMetallicRoughness":{"baseColorTexture":{"index":0)" + transform + R"(}}}])";
+    a.textures = R"([{"source":0,"sampler":0}])";
+    a.extra = R"("extensionsUsed":["KHR_texture_transform"],"samplers":[{"magFilter":9728,"minFilter":9728,"wrapS":33071,"wrapT":33071}],)";
+    a.images = R"([{"uri":"red_green.png"}])";
+    return gltf_asset::write_gltf(dir(), name, a);
+  };
+  const fs::path moved = quad_file("transformed", R"(,"extensions":{"KHR_texture_transform":{"offset":[0.5,0]}})");
+  const GltfModel model = load_gltf(moved);
+  EXPECT_EQ(model.materials.at(0).base_color_transform.offset, vec2(0.5f, 0));
+  for (const std::string& w : model.warnings) EXPECT_FALSE(contains(w, "KHR_texture_transform")) << w;
+  const vec4 left_moved = render(file_scene(moved)).image.at(10, 16);
+  const vec4 left_plain = render(file_scene(quad_file("untransformed", ""))).image.at(10, 16);
+  EXPECT_GT(left_moved.g, 10 * left_moved.r) << left_moved.r << " " << left_moved.g;
+  EXPECT_GT(left_plain.r, 10 * left_plain.g) << left_plain.r << " " << left_plain.g;
+  // Its numbers are checked; under a Blinn-Phong override it is not applied, and said so.
+  EXPECT_TRUE(contains(error_of([&] { load_gltf(quad_file("bad_transform", R"(,"extensions":{"KHR_texture_transform":{"scale":[1]}})")); }),
+                       "the KHR_texture_transform of the baseColorTexture of material 0: scale needs 2 numbers"));
+  std::vector<std::string> warnings;
+  prepare_scene(file_scene(moved, R"({"from_file": true, "shading": "phong"})"), &warnings);
+  EXPECT_TRUE(std::any_of(warnings.begin(), warnings.end(), [](const std::string& w) {
+    return contains(w, "baseColorTexture: its uv transform (KHR_texture_transform) is applied by shading pbr only");
+  }));
+}
+
 // ---- OBJ files ----
 
 fs::path write_obj(const std::string& name, const std::string& mtl) {
@@ -490,6 +549,12 @@ TEST(Gallery, ClearCoatTestAsAuthoredIsItsGolden) {
   EXPECT_TRUE(std::any_of(r.warnings.begin(), r.warnings.end(), [](const std::string& w) {
     return contains(w, "extension 'KHR_materials_clearcoat'") && contains(w, "is ignored");
   }));
+}
+
+// Khronos's TextureTransformTest: each square shows its green marker (or "correct" picture) only
+// when offset, rotation and scale are applied as the extension says.
+TEST(Gallery, TextureTransformTestAsAuthoredIsItsGolden) {
+  expect_gallery_golden("texture_transform", "pbr+texture+directional");
 }
 
 TEST(Gallery, TheSpiderAsAuthoredIsItsGolden) { expect_gallery_golden("spider", "phong+texture+directional"); }

@@ -47,7 +47,7 @@ bool keep_encoded_bytes(tinygltf::Image* image, const int, std::string*, std::st
 
 // Extensions Glass understands well enough to honour when a file requires them.
 // KHR_mesh_quantization only widens the accessor types, which the reader below decodes.
-const std::set<std::string> kSupportedRequired = {"KHR_mesh_quantization"};
+const std::set<std::string> kSupportedRequired = {"KHR_mesh_quantization", "KHR_texture_transform"};
 
 std::string why_unsupported(const std::string& ext) {
   if (ext == "KHR_draco_mesh_compression") return " (Draco-compressed geometry)";
@@ -259,22 +259,23 @@ class Loader {
       mat.occlusion_strength = float(src.occlusionTexture.strength);
       check_factors(mat, where);
       const auto load = [&](const auto& info, ColorRole role, const char* name, std::optional<Texture>& out,
-                            SamplerState& sampler, std::string& source) {
+                            SamplerState& sampler, UvTransform& transform, std::string& source) {
         if (info.index < 0) return;
         const std::string what = std::string("the ") + name + " of " + where;
         out = texture(info.index, info.texCoord, role, what, source);
         sampler = sampler_of(info.index, what);
+        transform = texture_transform(info.extensions, what);
       };
       load(pbr.baseColorTexture, ColorRole::color, "baseColorTexture", mat.base_color_texture, mat.base_color_sampler,
-           mat.base_color_source);
+           mat.base_color_transform, mat.base_color_source);
       load(src.normalTexture, ColorRole::data, "normalTexture", mat.normal_texture, mat.normal_sampler,
-           mat.normal_source);
+           mat.normal_transform, mat.normal_source);
       load(pbr.metallicRoughnessTexture, ColorRole::data, "metallicRoughnessTexture", mat.metallic_roughness_texture,
-           mat.metallic_roughness_sampler, mat.metallic_roughness_source);
+           mat.metallic_roughness_sampler, mat.metallic_roughness_transform, mat.metallic_roughness_source);
       load(src.occlusionTexture, ColorRole::data, "occlusionTexture", mat.occlusion_texture, mat.occlusion_sampler,
-           mat.occlusion_source);
+           mat.occlusion_transform, mat.occlusion_source);
       load(src.emissiveTexture, ColorRole::color, "emissiveTexture", mat.emissive_texture, mat.emissive_sampler,
-           mat.emissive_source);
+           mat.emissive_transform, mat.emissive_source);
       out_.materials.push_back(std::move(mat));
     }
   }
@@ -302,6 +303,37 @@ class Loader {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.9g", x);
     return buf;
+  }
+
+  // A textureInfo's KHR_texture_transform: offset [2], rotation, scale [2], each optional with the
+  // extension's defaults, each finite; its texCoord warns as a textureInfo's own does.
+  UvTransform texture_transform(const tinygltf::ExtensionMap& extensions, const std::string& what) {
+    const auto it = extensions.find("KHR_texture_transform");
+    if (it == extensions.end()) return {};
+    const tinygltf::Value& t = it->second;
+    const std::string where = "the KHR_texture_transform of " + what;
+    if (!t.IsObject()) fail(where + " is not an object");
+    const auto number = [&](const tinygltf::Value& v, const std::string& name) {
+      if (!v.IsNumber()) fail(where + ": " + name + " is not a number");
+      const double x = v.GetNumberAsDouble();
+      if (!std::isfinite(x) || std::abs(x) > 1e9) fail(where + ": " + name + " " + Loader::number(x) + " is not a finite number within ±1e9");
+      return float(x);
+    };
+    const auto pair = [&](const char* name, vec2 fallback) {
+      if (!t.Has(name)) return fallback;
+      const tinygltf::Value& v = t.Get(name);
+      if (!v.IsArray() || v.ArrayLen() != 2) fail(where + ": " + name + " needs 2 numbers");
+      return vec2(number(v.Get(0), std::string(name) + "[0]"), number(v.Get(1), std::string(name) + "[1]"));
+    };
+    const vec2 offset = pair("offset", vec2(0.0f)), scale = pair("scale", vec2(1.0f));
+    const float rotation = t.Has("rotation") ? number(t.Get("rotation"), "rotation") : 0.0f;
+    if (t.Has("texCoord")) {
+      const tinygltf::Value& c = t.Get("texCoord");
+      if (!c.IsNumber() || c.GetNumberAsDouble() != 0)
+        warn(where + " reads TEXCOORD_" + (c.IsNumber() ? num(std::size_t(std::max(0.0, c.GetNumberAsDouble()))) : "?") +
+             "; Glass loads only TEXCOORD_0 and uses that");
+    }
+    return gltf_uv_transform(offset, rotation, scale);
   }
 
   SamplerState sampler_of(int texture_index, const std::string& what) const {

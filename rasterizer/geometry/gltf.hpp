@@ -72,8 +72,10 @@
 //   data-URI and bufferView images (PNG or JPEG, told by their first bytes) through a
 //   temporary file in temp_directory_path(), removed after reading.
 //   tinygltf decodes no image (a custom image loader keeps the encoded bytes). Samplers become
-//   SamplerStates (gltf_sampler, below). A texture read through TEXCOORD_n with n > 0 warns (only
-//   TEXCOORD_0 is loaded), and so does KHR_texture_transform (not applied).
+//   SamplerStates (gltf_sampler, below). KHR_texture_transform (offset, rotation, scale) becomes
+//   each texture's UvTransform (uv_transform.hpp), its numbers checked finite; the extension may be
+//   required. A texture read through TEXCOORD_n with n > 0 (its own texCoord, or the extension's)
+//   warns: only TEXCOORD_0 is loaded, and that is used.
 //
 // Errors (glass::Error, each starting with the file's name, then what and where, as
 // `primitive 0 of mesh 'm'` or `accessor 3`): a missing file; what tinygltf cannot parse
@@ -95,6 +97,7 @@
 
 #include "../texture/sampler.hpp"
 #include "../texture/texture.hpp"
+#include "../texture/uv_transform.hpp"
 #include "mesh.hpp"
 
 namespace glass {
@@ -131,6 +134,9 @@ struct GltfMaterial {
   std::string alpha_mode = "OPAQUE";        // OPAQUE, MASK or BLEND
   float alpha_cutoff = 0.5f;
   bool double_sided = false;
+  // Each texture's KHR_texture_transform, in Glass's uv space (gltf_uv_transform); identity without.
+  UvTransform base_color_transform{}, normal_transform{}, metallic_roughness_transform{}, occlusion_transform{},
+      emissive_transform{};
   // Each texture's glTF sampler as Glass's (gltf_sampler): wrap S/T, mag, min and mip filters.
   SamplerState base_color_sampler{}, normal_sampler{}, metallic_roughness_sampler{}, occlusion_sampler{},
       emissive_sampler{};

@@ -74,10 +74,11 @@ std::string material_name(int index, const std::string& name) {
 }
 
 // A texture the loader already read, shared by the slot.
-std::optional<TextureSlot> slot(std::optional<Texture>& t, const SamplerState& sampler, std::string origin) {
+std::optional<TextureSlot> slot(std::optional<Texture>& t, const SamplerState& sampler, const UvTransform& transform,
+                                std::string origin) {
   if (!t) return std::nullopt;
   return TextureSlot{.path = {}, .texture = std::make_shared<const Texture>(std::move(*t)), .sampler = sampler,
-                     .origin = std::move(origin)};
+                     .origin = std::move(origin), .transform = transform};
 }
 
 }  // namespace
@@ -121,11 +122,12 @@ MaterialDesc material_from_gltf(GltfMaterial&& g, int index, const std::filesyst
     m.alpha_mode = AlphaMode::blend;
     warnings.push_back(who + " is alphaMode BLEND: drawn opaque (Glass has no blending yet)");
   }
-  m.base_color = slot(g.base_color_texture, g.base_color_sampler, who + ", baseColorTexture");
-  m.normal_map = slot(g.normal_texture, g.normal_sampler, who + ", normalTexture");
-  m.metallic_roughness = slot(g.metallic_roughness_texture, g.metallic_roughness_sampler, who + ", metallicRoughnessTexture");
-  m.occlusion = slot(g.occlusion_texture, g.occlusion_sampler, who + ", occlusionTexture");
-  m.emissive_map = slot(g.emissive_texture, g.emissive_sampler, who + ", emissiveTexture");
+  m.base_color = slot(g.base_color_texture, g.base_color_sampler, g.base_color_transform, who + ", baseColorTexture");
+  m.normal_map = slot(g.normal_texture, g.normal_sampler, g.normal_transform, who + ", normalTexture");
+  m.metallic_roughness = slot(g.metallic_roughness_texture, g.metallic_roughness_sampler, g.metallic_roughness_transform,
+                              who + ", metallicRoughnessTexture");
+  m.occlusion = slot(g.occlusion_texture, g.occlusion_sampler, g.occlusion_transform, who + ", occlusionTexture");
+  m.emissive_map = slot(g.emissive_texture, g.emissive_sampler, g.emissive_transform, who + ", emissiveTexture");
   return m;
 }
 

@@ -12,7 +12,9 @@
 //   alphaMode, alphaCutoff     alpha_mode, alpha_cutoff; BLEND is drawn opaque, with a warning
 //   doubleSided                cull none (back faces lit with the normal reversed), else cull back
 //   no material                glTF's default: white, metallic 1, roughness 1, single-sided
-// Samplers: gltf_sampler (gltf.hpp). KHR_texture_transform and TEXCOORD_1 are not applied (warned).
+// Samplers: gltf_sampler (gltf.hpp). KHR_texture_transform: each texture's UvTransform
+// (TextureSlot::transform), applied by the pbr shader (a Blinn-Phong override draws it
+// untransformed, with a warning). TEXCOORD_1 is not read (warned): TEXCOORD_0 is used.
 //
 // OBJ/MTL (one material per `usemtl` group; load_obj reads them): Blinn-Phong.
 //   Kd, Ks, Ns                 material.diffuse, specular, shininess, as written (no sRGB conversion)

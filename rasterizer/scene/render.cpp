@@ -187,9 +187,18 @@ struct ObjectAssets {
 };
 
 ObjectAssets load_object(const Scene& scene, std::size_t i, const SceneObject& object,
-                         std::vector<std::shared_ptr<const Mesh>> meshes, TextureCache& textures, bool tangents_for_view) {
+                         std::vector<std::shared_ptr<const Mesh>> meshes, TextureCache& textures, bool tangents_for_view,
+                         std::vector<std::string>& warnings) {
   const MaterialDesc& m = object.material;
   check_material(scene, i, m);
+  if (m.shading != ShadingModel::pbr)
+    for (const std::optional<TextureSlot>* t : {&m.base_color, &m.normal_map, &m.height_map})
+      if (*t && !(*t)->transform.identity()) {
+        warnings.push_back(((*t)->origin.empty() ? where(scene, i) : (*t)->origin) +
+                           ": its uv transform (KHR_texture_transform) is applied by shading pbr only; drawn "
+                           "untransformed under " + shading_model_name(m.shading));
+        break;
+      }
   ObjectAssets a;
   a.meshes = std::move(meshes);
   if (m.base_color) a.base_color = textures.texture(scene, *m.base_color, ColorRole::color);
@@ -271,7 +280,8 @@ std::unique_ptr<RenderJob> begin_render(const Scene& scene, const RenderOptions&
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     for (ObjectPart& part : object_parts(scene, i, job->warnings)) {
       const SceneObject& object = part.owned ? *part.owned : scene.objects[i];
-      ObjectAssets a = load_object(scene, i, object, std::move(part.meshes), textures, view_needs_tangents);
+      ObjectAssets a =
+          load_object(scene, i, object, std::move(part.meshes), textures, view_needs_tangents, job->warnings);
       const MaterialDesc& m = object.material;
       if (!part.owned && m.shading == ShadingModel::pbr && m.alpha_mode == AlphaMode::blend)
         job->warnings.push_back(where(scene, i) + ": alpha_mode blend is drawn opaque (Glass has no blending yet)");
@@ -313,11 +323,14 @@ Scene prepare_scene(const Scene& scene, std::vector<std::string>* warnings) {
     for (detail::ObjectPart& part : detail::object_parts(scene, i, warnings ? *warnings : ignored)) {
       const SceneObject& object = part.owned ? *part.owned : scene.objects[i];
       // Tangents for every object with a map: the shading it has (check_material), or a tangent view.
-      const detail::ObjectAssets a = detail::load_object(scene, i, object, std::move(part.meshes), textures, true);
+      const detail::ObjectAssets a =
+          detail::load_object(scene, i, object, std::move(part.meshes), textures, true, warnings ? *warnings : ignored);
       MaterialDesc m = object.material;
       if (a.base_color) m.base_color->texture = a.base_color;
       if (a.normal_map) {  // a height map's too: the normal map begin_render binds, with its sampler
-        m.normal_map = TextureSlot{.path = {}, .texture = a.normal_map, .sampler = a.normal_sampler, .origin = {}};
+        const UvTransform transform = m.normal_map ? m.normal_map->transform : m.height_map->transform;
+        m.normal_map =
+            TextureSlot{.path = {}, .texture = a.normal_map, .sampler = a.normal_sampler, .origin = {}, .transform = transform};
         m.height_map.reset();
       }
       if (a.metallic_roughness) m.metallic_roughness->texture = a.metallic_roughness;
@@ -558,6 +571,12 @@ PbrMaps pbr_maps(const ObjectContext& c) {
   if (c.occlusion) maps.occlusion = *c.occlusion;
   if (c.emissive) maps.emissive = *c.emissive;
   if (c.normal_map) maps.normal = *c.normal_map;
+  if (m.base_color) maps.base_color_uv = m.base_color->transform;
+  if (m.metallic_roughness) maps.metallic_roughness_uv = m.metallic_roughness->transform;
+  if (m.occlusion) maps.occlusion_uv = m.occlusion->transform;
+  if (m.emissive_map) maps.emissive_uv = m.emissive_map->transform;
+  if (m.normal_map) maps.normal_uv = m.normal_map->transform;
+  if (m.height_map) maps.normal_uv = m.height_map->transform;
   maps.normal_scale = m.normal_scale;
   maps.occlusion_strength = m.occlusion_strength;
   maps.convention = m.normal_map_convention;

@@ -25,6 +25,7 @@
 #include "../shading/reflectance.hpp"
 #include "../texture/sampler.hpp"
 #include "../texture/texture.hpp"
+#include "../texture/uv_transform.hpp"
 
 namespace glass {
 
@@ -64,6 +65,7 @@ struct TextureSlot {
   std::shared_ptr<const Texture> texture{};  // used instead of `path` when set
   SamplerState sampler{};
   std::string origin{};  // who names it, for messages (a file's material: "model.obj: material 'stone', map_Kd")
+  UvTransform transform{};  // applied by shading pbr (a glTF file's KHR_texture_transform); elsewhere warned about
 };
 
 struct MaterialDesc {

@@ -187,29 +187,18 @@ struct SceneShader : scene_varyings::WideOf<F> {
   Sampler2D normal_map;  // used when F.model is normal_mapped
   NormalMapConvention convention = NormalMapConvention::opengl;
 
-  // shade() (reflectance.hpp) with only this variant's terms: the same sum in the same order.
+  // shade() (reflectance.hpp) with only this variant's terms: the same sum in the same order
+  // (for_each_light, which shade() lights through too).
   vec3 light(const Material& m, vec3 p, vec3 n, const mat3* tbn = nullptr) const {
     const vec3 v = safe_normalize(eye - p, n);
     vec3 c = lights->ambient * m.diffuse;
     if (tracing()) [[unlikely]]
       trace_vector("v (to the eye)", v, tbn);
-    if constexpr (F.point_lights) {
-      for (const PointLight& l : lights->points) {
-        const vec3 to_light = l.position - p;
-        const float d = glm::length(to_light);
-        if (!(d > 0)) continue;
-        if (tracing()) [[unlikely]]
-          trace_light(m, n, safe_normalize(to_light), v, l.color * attenuation(l, d), tbn);
-        c += l.color * attenuation(l, d) * term(m, n, safe_normalize(to_light), v);
-      }
-    }
-    if constexpr (F.directional_lights) {
-      for (const DirectionalLight& l : lights->directionals) {
-        if (tracing()) [[unlikely]]
-          trace_light(m, n, safe_normalize(-l.direction), v, l.color, tbn);
-        c += l.color * term(m, n, safe_normalize(-l.direction), v);
-      }
-    }
+    for_each_light<F.point_lights, F.directional_lights>(*lights, p, [&](vec3 l, vec3 radiance) {
+      if (tracing()) [[unlikely]]
+        trace_light(m, n, l, v, radiance, tbn);
+      c += radiance * term(m, n, l, v);
+    });
     if (tracing()) [[unlikely]]
       trace("lit colour", c);
     return c;
@@ -315,16 +304,7 @@ struct SceneShader : scene_varyings::WideOf<F> {
         s.specular += radiance * material.specular * lobe;
       }
     };
-    if constexpr (F.point_lights) {
-      for (const PointLight& l : lights->points) {
-        const vec3 to_light = l.position - p;
-        const float d = glm::length(to_light);
-        if (d > 0) add(safe_normalize(to_light), l.color * attenuation(l, d));
-      }
-    }
-    if constexpr (F.directional_lights) {
-      for (const DirectionalLight& l : lights->directionals) add(safe_normalize(-l.direction), l.color);
-    }
+    for_each_light<F.point_lights, F.directional_lights>(*lights, p, add);
     return s;
   }
 

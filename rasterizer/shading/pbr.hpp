@@ -78,13 +78,12 @@ inline PbrMaterial clamped(PbrMaterial m) {
   return m;
 }
 
-// f(l, v) for unit n, l, v pointing away from the surface: zero where the light is behind it
-// (n·l <= 0). Counted as one lighting evaluation (counters.hpp).
-inline vec3 pbr_brdf(const PbrMaterial& material, vec3 n, vec3 l, vec3 v) {
+namespace detail {
+// pbr_brdf for a material already clamped (clamped() is idempotent: the same bits either way).
+inline vec3 pbr_brdf_of_clamped(const PbrMaterial& m, vec3 n, vec3 l, vec3 v) {
   ++counters().lighting_evaluations;
   const float n_dot_l = glm::dot(n, l);
   if (!(n_dot_l > 0)) return vec3(0.0f);
-  const PbrMaterial m = clamped(material);
   const float n_dot_v = glm::dot(n, v);
   const vec3 h = safe_normalize(l + v, n);  // l = −v: no half vector; take the normal
   const float alpha = m.roughness * m.roughness;
@@ -96,28 +95,26 @@ inline vec3 pbr_brdf(const PbrMaterial& material, vec3 n, vec3 l, vec3 v) {
   if (d == 0) return diffuse;
   return diffuse + fresnel * (d * smith_visibility(n_dot_l, n_dot_v, alpha));
 }
+}  // namespace detail
+
+// f(l, v) for unit n, l, v pointing away from the surface: zero where the light is behind it
+// (n·l <= 0). Counted as one lighting evaluation (counters.hpp).
+inline vec3 pbr_brdf(const PbrMaterial& material, vec3 n, vec3 l, vec3 v) {
+  return detail::pbr_brdf_of_clamped(clamped(material), n, l, v);
+}
 
 // The colour leaving surface point p with unit normal n towards `eye`:
-// emissive + ambient · base · occlusion + Σ lights E · f(l, v) · (n·l), attenuated as shade() does.
-// Points / Directionals false leave that loop out (the scene layer's variants, scene/pbr_scene_shader.hpp):
-// for lights that exist, the same sum in the same order.
+// emissive + ambient · base · occlusion + Σ lights E · f(l, v) · (n·l), the lights as shade()'s
+// (for_each_light, reflectance.hpp). Points / Directionals false leave that loop out (the scene
+// layer's variants, scene/pbr_scene_shader.hpp): for lights that exist, the same sum in the same order.
 template <bool Points = true, bool Directionals = true>
 inline vec3 pbr_shade(const Lights& lights, const PbrMaterial& material, vec3 p, vec3 n, vec3 eye) {
   const vec3 v = safe_normalize(eye - p, n);
   const PbrMaterial m = clamped(material);
   vec3 c = m.emissive + lights.ambient * m.base_color * m.occlusion;
-  const auto add = [&](vec3 l, vec3 irradiance) { c += irradiance * pbr_brdf(m, n, l, v) * std::max(glm::dot(n, l), 0.0f); };
-  if constexpr (Points) {
-    for (const PointLight& light : lights.points) {
-      const vec3 to_light = light.position - p;
-      const float d = glm::length(to_light);
-      if (!(d > 0)) continue;
-      add(safe_normalize(to_light), light.color * attenuation(light, d));
-    }
-  }
-  if constexpr (Directionals) {
-    for (const DirectionalLight& light : lights.directionals) add(safe_normalize(-light.direction), light.color);
-  }
+  for_each_light<Points, Directionals>(lights, p, [&](vec3 l, vec3 irradiance) {
+    c += irradiance * detail::pbr_brdf_of_clamped(m, n, l, v) * std::max(glm::dot(n, l), 0.0f);
+  });
   return c;
 }
 

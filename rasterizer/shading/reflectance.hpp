@@ -77,20 +77,32 @@ inline vec3 reflected(const Material& m, vec3 n, vec3 l, vec3 v) {
   return m.diffuse * lambert(n, l) + m.specular * spec;
 }
 
+// fn(l, radiance) for each light as it reaches surface point p: every point light (l the unit
+// direction towards it, radiance its colour times its attenuation; a point light at p itself has no
+// direction and contributes nothing), then every directional one (l towards where it comes from).
+// Points / Directionals false leave that loop out (the scene layer's variants). shade(), pbr_shade()
+// and the scene shaders all light through it, so they sum the same terms in the same order.
+template <bool Points = true, bool Directionals = true, class Fn>
+inline void for_each_light(const Lights& lights, vec3 p, Fn&& fn) {
+  if constexpr (Points) {
+    for (const PointLight& light : lights.points) {
+      const vec3 to_light = light.position - p;
+      const float d = glm::length(to_light);
+      if (!(d > 0)) continue;
+      fn(safe_normalize(to_light), light.color * attenuation(light, d));  // to_light / d, also when d under- or overflows
+    }
+  }
+  if constexpr (Directionals) {
+    for (const DirectionalLight& light : lights.directionals) fn(safe_normalize(-light.direction), light.color);
+  }
+}
+
 // The colour reflected at a surface point p with normal n seen from `eye`:
 // ambient·diffuse + Σ lights reflected(m, n, l, v)·colour·attenuation.
-// A point light at p itself has no direction: it contributes nothing.
 inline vec3 shade(const Lights& lights, const Material& m, vec3 p, vec3 n, vec3 eye) {
   const vec3 v = safe_normalize(eye - p, n);
   vec3 c = lights.ambient * m.diffuse;
-  const auto add = [&](vec3 l, vec3 radiance) { c += radiance * reflected(m, n, l, v); };
-  for (const PointLight& light : lights.points) {
-    const vec3 to_light = light.position - p;
-    const float d = glm::length(to_light);
-    if (!(d > 0)) continue;
-    add(safe_normalize(to_light), light.color * attenuation(light, d));  // to_light / d, also when d under- or overflows
-  }
-  for (const DirectionalLight& light : lights.directionals) add(safe_normalize(-light.direction), light.color);
+  for_each_light(lights, p, [&](vec3 l, vec3 radiance) { c += radiance * reflected(m, n, l, v); });
   return c;
 }
 

@@ -12,6 +12,7 @@
 //   emissive            sRGB, loaded as linear: multiplies the emissive factor
 //   normal              data, tangent space: n = normalize(TBN · normalize(d.x·s, d.y·s, d.z)), d the
 //                       decoded texel (decode_normal), s the normal scale (s = 1: decode_normal's own)
+// Each texture may have its own uv transform (PbrMaps::*_uv, glTF's KHR_texture_transform).
 // Every texture is sampled with texture_grad at the fragment's uv derivatives (mipmapped, as the
 // sampler says). A back face of a double-sided material (`two_sided`) is lit with its normal
 // reversed, as glTF says. Alpha: with `alpha_cutoff` ≥ 0 (glTF's MASK) a fragment whose alpha is
@@ -26,6 +27,7 @@
 #include "../../pipeline/shader.hpp"
 #include "../../pipeline/trace.hpp"
 #include "../../texture/sampler.hpp"
+#include "../../texture/uv_transform.hpp"
 #include "../normal_map.hpp"
 #include "../pbr.hpp"
 
@@ -36,7 +38,15 @@ struct PbrMaps {
   Sampler2D base_color{}, metallic_roughness{}, occlusion{}, emissive{}, normal{};
   float normal_scale = 1.0f, occlusion_strength = 1.0f;
   NormalMapConvention convention = NormalMapConvention::opengl;
+  // Each texture's uv transform (KHR_texture_transform): the identity is skipped, not applied.
+  UvTransform base_color_uv{}, metallic_roughness_uv{}, occlusion_uv{}, emissive_uv{}, normal_uv{};
 };
+
+// texture_grad at uv through the texture's transform: the uv and its derivatives mapped alike.
+inline vec4 sample_transformed(const Sampler2D& s, const UvTransform& t, vec2 uv, vec2 duv_dx, vec2 duv_dy) {
+  if (t.identity()) return texture_grad(s, uv, duv_dx, duv_dy);
+  return texture_grad(s, t.apply(uv), t.apply_to_derivative(duv_dx), t.apply_to_derivative(duv_dy));
+}
 
 // The material at a fragment: the factors times the texels. `alpha` receives opacity × the base
 // colour texel's alpha.
@@ -45,23 +55,23 @@ inline PbrMaterial pbr_material_at(const PbrMaterial& factors, float opacity, co
   PbrMaterial m = factors;
   alpha = opacity;
   if (maps.base_color.texture) {
-    const vec4 t = texture_grad(maps.base_color, uv, duv_dx, duv_dy);
+    const vec4 t = sample_transformed(maps.base_color, maps.base_color_uv, uv, duv_dx, duv_dy);
     trace("base_color", t);
     m.base_color *= vec3(t);
     alpha *= t.a;
   }
   if (maps.metallic_roughness.texture) {
-    const vec4 t = texture_grad(maps.metallic_roughness, uv, duv_dx, duv_dy);
+    const vec4 t = sample_transformed(maps.metallic_roughness, maps.metallic_roughness_uv, uv, duv_dx, duv_dy);
     trace("metallic_roughness", t);
     m.roughness *= t.g, m.metallic *= t.b;
   }
   if (maps.occlusion.texture) {
-    const vec4 t = texture_grad(maps.occlusion, uv, duv_dx, duv_dy);
+    const vec4 t = sample_transformed(maps.occlusion, maps.occlusion_uv, uv, duv_dx, duv_dy);
     trace("occlusion", t);
     m.occlusion = 1.0f + maps.occlusion_strength * (t.r - 1.0f);
   }
   if (maps.emissive.texture) {
-    const vec4 t = texture_grad(maps.emissive, uv, duv_dx, duv_dy);
+    const vec4 t = sample_transformed(maps.emissive, maps.emissive_uv, uv, duv_dx, duv_dy);
     trace("emissive", t);
     m.emissive *= vec3(t);
   }
@@ -74,7 +84,8 @@ inline vec3 pbr_normal(vec3 normal, vec4 tangent, const PbrMaps& maps, vec2 uv, 
   vec3 n;
   if (maps.normal.texture) {
     const mat3 tbn = tangent_frame(normal, vec3(tangent), tangent.w);
-    vec3 mapped = decode_normal(texture_grad(maps.normal, uv, duv_dx, duv_dy), maps.convention, vec3(0, 0, 1));
+    vec3 mapped =
+        decode_normal(sample_transformed(maps.normal, maps.normal_uv, uv, duv_dx, duv_dy), maps.convention, vec3(0, 0, 1));
     if (maps.normal_scale != 1.0f)
       mapped = safe_normalize(vec3(mapped.x * maps.normal_scale, mapped.y * maps.normal_scale, mapped.z), vec3(0, 0, 1));
     trace("normal_map.normal", mapped);
