@@ -181,14 +181,14 @@ DrawStats draw_standard_scene(const StandardScene& s, RenderTarget& target, Draw
       return draw(target, s.mesh, shader, options);
     }
     case Shading::gouraud_textured: {
-      constexpr Features f{.model = ShadingModel::gouraud, .textured = true, .point_lights = true};
+      constexpr Features f{.model = ShadingModel::gouraud, .textured = true};  // the point light is a run-time loop
       SceneShader<f> shader;
       shader.model = s.model, shader.view_projection = vp, shader.normals = normals;
       shader.lights = &s.lights, shader.material = s.material, shader.eye = s.eye, shader.base_color = base;
       return draw(target, s.mesh, shader, options);
     }
     case Shading::phong_textured: {
-      constexpr Features f{.model = ShadingModel::phong, .textured = true, .specular = true, .point_lights = true};
+      constexpr Features f{.model = ShadingModel::phong, .textured = true, .specular = true};  // the point light is a run-time loop
       SceneShader<f> shader;
       shader.model = s.model, shader.view_projection = vp, shader.normals = normals;
       shader.lights = &s.lights, shader.material = s.material, shader.eye = s.eye, shader.base_color = base;

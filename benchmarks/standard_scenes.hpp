@@ -6,9 +6,9 @@
 // Each scene is drawn with one of the library's own shaders, so the benchmark measures what a
 // user runs:
 //   Shading::unlit             SceneShader<unlit>: the material's diffuse colour, no varyings
-//   Shading::gouraud_textured  SceneShader<gouraud + texture + point lights>: the light per vertex,
+//   Shading::gouraud_textured  SceneShader<gouraud + texture>, lit by point lights: the light per vertex,
 //                              diffuse × texel per fragment (shaders/gouraud.hpp has no texture)
-//   Shading::phong_textured    SceneShader<phong + texture + specular + point lights>: Blinn-Phong
+//   Shading::phong_textured    SceneShader<phong + texture + specular>, point lights: Blinn-Phong
 //                              per fragment, the base colour trilinear-filtered (LitTextureShader
 //                              samples level 0 only, so it cannot show trilinear filtering)
 //   Shading::normal_mapped     WorldSpaceNormalMapShader (shaders/normal_mapped.hpp)

@@ -54,7 +54,6 @@
 #include "shading/normal_map.hpp"
 #include "shading/pbr.hpp"
 #include "shading/reflectance.hpp"
-#include "shading/reflectance_wide.hpp"
 #include "shading/shaders/flat.hpp"
 #include "shading/shaders/gouraud.hpp"
 #include "shading/shaders/lit_texture.hpp"

@@ -27,8 +27,11 @@
 #pragma once
 
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <experimental/simd>
+#include <tuple>
+#include <type_traits>
 
 #include "math.hpp"
 
@@ -151,6 +154,137 @@ inline WMask isfinite(const WFloat& v) { return stdx::isfinite(v); }
 inline WVec3 select(const WMask& m, const WVec3& a, const WVec3& b) {
   return {select(m, a.x, b.x), select(m, a.y, b.y), select(m, a.z, b.z)};
 }
+// ---- One body, two lane types -------------------------------------------------------------
+// Glass's per-fragment arithmetic is written once, as a template over the lane type F: float
+// (one pixel, the scalar path a student steps through, plain GLM types) or WFloat (8 pixels).
+// Vec2<F>, Vec3<F>, Vec4<F> and Mask<F> name the matching types (glm::vec3 and bool for float,
+// WVec3 and WMask for WFloat), and the functions below have a float overload that is the plain
+// C++ or GLM operation, so a body such as
+//
+//   template <class F> F lambert(const Vec3<F>& n, const Vec3<F>& l) { return max(dot(n, l), F(0)); }
+//
+// reads like the lecture at F = float and computes, lane for lane, the same bits at F = WFloat.
+// A branch on a lane value becomes a select; a rare case the common formula does not cover is
+// computed by a float function for the lanes that need it (for_each_lane), inside the one body.
+template <class F>
+struct lane_types;
+template <>
+struct lane_types<float> {
+  template <int L>
+  using vec = glm::vec<L, float, glm::defaultp>;
+  using vec2 = glm::vec2;
+  using vec3 = glm::vec3;
+  using vec4 = glm::vec4;
+  using mask = bool;
+};
+template <>
+struct lane_types<WFloat> {
+  template <int L>
+  using vec = std::tuple_element_t<std::size_t(L - 2), std::tuple<WVec2, WVec3, WVec4>>;
+  using vec2 = WVec2;
+  using vec3 = WVec3;
+  using vec4 = WVec4;
+  using mask = WMask;
+};
+template <class F>
+using Vec2 = typename lane_types<F>::vec2;
+template <class F>
+using Vec3 = typename lane_types<F>::vec3;
+template <class F>
+using Vec4 = typename lane_types<F>::vec4;
+template <class F>
+using Mask = typename lane_types<F>::mask;
+
+// The lane type of a value: WFloat for WFloat and WVecN, float for float and glm vectors.
+template <class T>
+using lane_t = std::conditional_t<std::is_same_v<std::remove_cvref_t<T>, WFloat> || std::is_same_v<std::remove_cvref_t<T>, WVec2> ||
+                                      std::is_same_v<std::remove_cvref_t<T>, WVec3> || std::is_same_v<std::remove_cvref_t<T>, WVec4>,
+                                  WFloat, float>;
+// A varying member's type over 8 lanes: float -> WFloat, glm::vecN -> WVecN.
+template <class T>
+struct wide_counterpart;
+template <>
+struct wide_counterpart<float> {
+  using type = WFloat;
+};
+template <int L>
+struct wide_counterpart<glm::vec<L, float, glm::defaultp>> {
+  using type = typename lane_types<WFloat>::template vec<L>;
+};
+template <class T>
+using mask_t = Mask<lane_t<T>>;
+template <class F>
+inline constexpr bool is_wide = std::is_same_v<F, WFloat>;
+// float or WFloat: a function over lanes takes no other type (an int argument converts to float).
+template <class F>
+concept LaneType = std::is_same_v<F, float> || std::is_same_v<F, WFloat>;
+
+// The float overloads of the wide functions above: each the C++ or GLM operation itself
+// (std::max is (a < b) ? b : a, as max() above).
+inline float max(float a, float b) { return (a < b) ? b : a; }
+inline float min(float a, float b) { return (b < a) ? b : a; }
+inline float clamp(float v, float lo, float hi) { return (v < lo) ? lo : (hi < v) ? hi : v; }
+inline double max(double a, double b) { return (a < b) ? b : a; }
+inline double min(double a, double b) { return (b < a) ? b : a; }
+inline bool isfinite(float v) { return std::isfinite(v); }
+inline bool isfinite(double v) { return std::isfinite(v); }
+inline bool isnan(float v) { return std::isnan(v); }
+inline bool isinf(float v) { return std::isinf(v); }
+inline float abs(float v) { return std::abs(v); }
+inline float sqrt(float v) { return std::sqrt(v); }
+inline double sqrt(double v) { return std::sqrt(v); }
+inline float floor(float v) { return std::floor(v); }
+inline WMask isnan(const WFloat& v) { return stdx::isnan(v); }
+inline WMask isinf(const WFloat& v) { return stdx::isinf(v); }
+inline WFloat sqrt(const WFloat& v) { return stdx::sqrt(v); }
+inline WDouble sqrt(const WDouble& v) { return stdx::sqrt(v); }
+inline WFloat floor(const WFloat& v) { return stdx::floor(v); }
+inline vec2 select(bool m, const vec2& a, const vec2& b) { return m ? a : b; }
+inline vec3 select(bool m, const vec3& a, const vec3& b) { return m ? a : b; }
+inline vec4 select(bool m, const vec4& a, const vec4& b) { return m ? a : b; }
+inline WVec2 select(const WMask& m, const WVec2& a, const WVec2& b) { return {select(m, a.x, b.x), select(m, a.y, b.y)}; }
+inline WVec4 select(const WMask& m, const WVec4& a, const WVec4& b) {
+  return {select(m, a.x, b.x), select(m, a.y, b.y), select(m, a.z, b.z), select(m, a.w, b.w)};
+}
+
+// vec3(v) of a vec4, and glm::normalize(v) in lanes: v * inversesqrt(dot(v, v)), GLM's
+// inversesqrt being 1 / sqrt (a float vector normalises with glm::normalize itself).
+inline vec3 xyz(const vec4& v) { return vec3(v); }
+inline WVec3 xyz(const WVec4& v) { return v.xyz(); }
+inline WVec3 normalize(const WVec3& v) { return v * (1.0f / sqrt(dot(v, v))); }
+
+// Lane i of a value (a float or glm vector is its own only lane), and setting it.
+inline float lane(float x, int) { return x; }
+inline bool lane(bool m, int) { return m; }
+inline bool lane(const WMask& m, int i) { return m[std::size_t(i)]; }
+inline const vec2& lane(const vec2& v, int) { return v; }
+inline const vec3& lane(const vec3& v, int) { return v; }
+inline const vec4& lane(const vec4& v, int) { return v; }
+inline vec2 lane(const WVec2& v, int i) { return v.lane(i); }
+inline vec3 lane(const WVec3& v, int i) { return v.lane(i); }
+inline vec4 lane(const WVec4& v, int i) { return v.lane(i); }
+inline void set_lane(float& x, int, float v) { x = v; }
+inline void set_lane(WFloat& x, int i, float v) { x[std::size_t(i)] = v; }
+inline void set_lane(vec3& x, int, const vec3& v) { x = v; }
+inline void set_lane(vec4& x, int, const vec4& v) { x = v; }
+inline void set_lane(WVec3& x, int i, const vec3& v) { x.set_lane(i, v); }
+inline void set_lane(WVec4& x, int i, const vec4& v) { x.set_lane(i, v); }
+
+// How many lanes a mask holds (a bool: 0 or 1), and fn(i) for each lane it holds, in order.
+inline int count_lanes(bool m) { return m ? 1 : 0; }
+inline int count_lanes(const WMask& m) { return stdx::popcount(m); }
+template <class Fn>
+[[gnu::always_inline]] inline void for_each_lane(bool m, Fn&& fn) {
+  if (m) fn(0);
+}
+template <class Fn>
+[[gnu::always_inline]] inline void for_each_lane(const WMask& m, Fn&& fn) {
+  if (none_of(m)) [[likely]]
+    return;
+  for (int i = 0; i < kWideLanes; ++i)
+    if (m[std::size_t(i)]) fn(i);
+}
+
 // glm::mat3 * vec3: each row (m[0][i]·x + m[1][i]·y) + m[2][i]·z.
 inline WVec3 operator*(const mat3& m, const WVec3& v) {
   return {m[0][0] * v.x + m[1][0] * v.y + m[2][0] * v.z, m[0][1] * v.x + m[1][1] * v.y + m[2][1] * v.z,

@@ -136,7 +136,7 @@ TEST(Allocation, ARepeatedTexturedSceneShaderDrawAllocatesNothing) {
   const Texture texture(checks);
   Lights lights;
   lights.points.push_back(PointLight{.position = vec3(2, 3, 4), .color = vec3(1)});
-  constexpr Features f{.model = ShadingModel::phong, .textured = true, .specular = true, .point_lights = true};
+  constexpr Features f{.model = ShadingModel::phong, .textured = true, .specular = true};  // the point light is a run-time loop
   SceneShader<f> shader;
   shader.view_projection = glm::perspective(glm::radians(45.0f), 320.0f / 240.0f, 0.1f, 10.0f) *
                            glm::lookAt(vec3(2, 1.5f, 3), vec3(0), vec3(0, 1, 0));

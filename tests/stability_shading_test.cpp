@@ -156,8 +156,15 @@ TEST(StabilityShading, SafeNormalizeOfZeroDenormalTinyAndHugeVectors) {
 // The scene the draws share: a quad in z = 0 facing +z, seen from (0, 0, 3).
 struct QuadScene {
   glass::Camera camera;
-  Lights lights{.ambient = vec3(0.1f, 0.2f, 0.3f), .points = {{.position = vec3(0.5f, 0.5f, 2)}},
-                .directionals = {{.direction = vec3(-1, -1, -2), .color = vec3(0.5f)}}};
+  // Built by push_back, not from braced lists: GCC 12 warns -Wmaybe-uninitialized (a false
+  // positive) on the initializer_list copy of a PointLight here, and CI builds with -Werror.
+  Lights lights = [] {
+    Lights l;
+    l.ambient = vec3(0.1f, 0.2f, 0.3f);
+    l.points.push_back(glass::PointLight{.position = vec3(0.5f, 0.5f, 2)});
+    l.directionals.push_back(glass::DirectionalLight{.direction = vec3(-1, -1, -2), .color = vec3(0.5f)});
+    return l;
+  }();
   Material material{.diffuse = vec3(0.7f, 0.5f, 0.3f), .specular = vec3(0.5f), .shininess = 16};
   glass::mat4 view_projection() const { return camera.view_projection(1.0f); }
 };

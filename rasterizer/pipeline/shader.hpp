@@ -13,28 +13,35 @@
 // shader writes outside itself must be per vertex or per pixel (or atomic). A pixel's
 // fragments always run one after the other, in submission order, on one thread.
 //
-// A wide fragment(), optional (pipeline/wide_fragment.hpp runs it: 8 pixels of one triangle,
-// a 4x2 block of two 2x2 quads, in SIMD lanes). A shader that wants the wide path declares, next to its scalar Varyings and
-// fragment(), the same varyings over 8 lanes and a second fragment() overload:
+// The wide path (pipeline/wide_fragment.hpp) runs a fragment() over 8 pixels of one triangle,
+// a 4x2 block of two 2x2 quads, in SIMD lanes. A shader gets it by writing its varyings and its
+// fragment() once, over the lane type F (float for one pixel, glass::WFloat for 8), with
+// wide.hpp's vocabulary (Vec3<F>, Mask<F>, select, and the library's functions, which take
+// either lane type):
 //
 //   struct MyShader {
-//     struct Varyings { glm::vec3 normal; };
-//     struct WideVaryings { glass::WVec3 normal; };   // the same members, in the same order:
-//                                                      // float -> WFloat, vecN -> WVecN
-//     std::optional<glm::vec4> fragment(const glass::Fragment<Varyings>& f) const {
-//       return glm::vec4(glm::normalize(f.varyings.normal) * 0.5f + 0.5f, 1.0f);
+//     template <class F> struct VaryingsOf { glass::Vec3<F> world_position; glass::Vec3<F> normal; };
+//     using Varyings = VaryingsOf<float>;                 // what vertex() returns
+//     ...uniforms, vertex() as usual...
+//     template <class Frag>                                // glass::Fragment<Varyings>, or the wide one
+//     glass::FragmentColor<Frag> fragment(const Frag& f) const {
+//       using F = typename Frag::Lane;                      // float, or glass::WFloat
+//       const glass::Vec3<F> n = glass::safe_normalize(f.varyings.normal, glass::Vec3<F>(glm::vec3(0, 0, 1)), f.active);
+//       return {glass::Vec4<F>(glass::shade(*lights, material, f.varyings.world_position, n, eye, f.active), F(1.0f))};
 //     }
-//     glass::WideColor fragment(const glass::WideFragment<Varyings, WideVaryings>& f) const {
-//       // glm::normalize(v) is v * (1 / sqrt(dot(v, v))): the same operations, in lanes
-//       const glass::WVec3& v = f.varyings.normal;
-//       const glass::WVec3 n = v * (1.0f / glass::stdx::sqrt(glass::dot(v, v)));
-//       return {glass::WVec4(n * glass::WFloat(0.5f) + glass::WVec3(glm::vec3(0.5f)), 1.0f)};
-//     }                                                // (tests/wide_fragment_test.cpp: NormalColour)
-//     ...vertex() as usual
 //   };
 //
-// The wide fragment() must give every active lane the scalar fragment()'s bits: the rules are
-// in wide_fragment.hpp, and glass::wide_scalar_difference (wide_check.hpp) checks a shader.
+// f.active is the lanes whose colour is written (a Fragment's is the constant true); pass it to
+// whatever counts or falls back per lane (safe_normalize, shade, texture_grad). Glass runs
+// fragment<Fragment<Varyings>> in the single-threaded and traced modes (the code to step
+// through) and the wide instantiation elsewhere, and tests that each library shader's two give
+// the same bits (glass::wide_scalar_difference, wide_check.hpp). A branch on a lane value does not
+// compile at F = WFloat (a WMask is not a bool): write it as select(mask, a, b), or test
+// any_of/all_of/none_of(mask) for a branch that keeps every lane's bits.
+//
+// The older form, a second fragment(const WideFragment<Varyings, WideVaryings>&) beside the
+// scalar one with WideVaryings spelled out by hand, still works; a shader with only a scalar
+// fragment(const Fragment<Varyings>&) takes the scalar path everywhere.
 #pragma once
 
 #include <algorithm>
@@ -61,6 +68,8 @@ struct VertexOut {
 // What the fragment stage receives for one covered pixel.
 template <class V>
 struct Fragment {
+  using Lane = float;                    // the lane type of a fragment() written once (above)
+  static constexpr bool active = true;   // the lanes to write: one fragment, always
   ivec2 pixel;        // window coordinates of the pixel; row 0 is the top row
   vec2 position;      // its centre, pixel + 0.5 (GLSL's gl_FragCoord.xy, but y down)
   float depth;        // window depth in [0, 1] (gl_FragCoord.z)
@@ -102,7 +111,7 @@ struct Fragment {
     return f;
   }
 
-  // Built by the pipeline (make_fragment), not by shaders.
+  // Built by the pipeline (fill_fragment), not by shaders.
   const Triangle<varying_count<V>>* triangle_ = nullptr;
   vec3 lambda_{}, mu_{};
   Interpolation mode_ = Interpolation::perspective;
@@ -129,17 +138,14 @@ GLASS_INLINE_FRAGMENT inline void fill_fragment(Fragment<V>& f, const Triangle<v
   f.varyings = from_floats<V>(interpolate_varyings(t, f.mu_, mode));
 }
 
-template <class V>
-GLASS_INLINE_FRAGMENT inline Fragment<V> make_fragment(const Triangle<varying_count<V>>& t, int x, int y, float depth,
-                                                       const vec3& lambda, Interpolation mode,
-                                                       std::uint32_t primitive_id = 0) {
-  Fragment<V> f;
-  fill_fragment(f, t, x, y, depth, lambda, mode, primitive_id);
-  return f;
-}
-
 // The varyings type of a shader, checked (see varyings.hpp).
 template <class Shader>
 using varyings_of = typename Shader::Varyings;
+
+// What a fragment() written once returns for fragment type Frag: std::optional<vec4> for one
+// fragment (std::nullopt discards), glass::WideColor for 8 lanes (wide_fragment.hpp).
+struct WideColor;
+template <class Frag>
+using FragmentColor = std::conditional_t<std::is_same_v<typename Frag::Lane, float>, std::optional<vec4>, WideColor>;
 
 }  // namespace glass

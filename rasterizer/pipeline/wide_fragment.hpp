@@ -8,12 +8,14 @@
 // computes for that pixel: the same operations in the same order (wide.hpp's vocabulary
 // mirrors GLM's), the same per-fragment functions (glass_math.hpp's pow, log2, exp2, never
 // the C library's), and for a lane the common formula does not fit (a zero vector to
-// normalise, an overflow) the scalar function on that lane (reflectance_wide.hpp's
+// normalise, an overflow) the scalar function on that lane (reflectance.hpp's
 // safe_normalize shows how). It returns the colours and, in WideColor::discarded, the lanes
 // it discards. Counters it bumps (counters.hpp) it bumps once per active lane, as the scalar
-// path would. has_wide_fragment<Shader> checks the types at compile time; draw() takes the
-// wide path only for a shader that has both; glass::testing::expect_wide_equals_scalar
-// (tests/wide_test_util.hpp) asserts in one line that a shader's two paths agree.
+// path would. The library's functions take care of all of that when a fragment() is written
+// once over the lane type (shader.hpp shows the form): safe_normalize, shade, texture_grad and
+// the rest are one template for both lane types. has_wide_fragment<Shader> checks the types at
+// compile time; draw() takes the wide path only for a shader that has one; and
+// glass::wide_scalar_difference (wide_check.hpp) says where a shader's two paths disagree.
 #pragma once
 
 #include <bit>
@@ -46,6 +48,7 @@ struct WideColor {
 // depth test) hold values interpolated all the same and are never written.
 template <class V, class WV>
 struct WideFragment {
+  using Lane = WFloat;  // the lane type of a fragment() written once (shader.hpp)
   ivec2 block;        // the block's top-left pixel
   WMask active;       // the lanes whose colour is written, unless discarded
   WVec2 position;     // pixel centres, pixel + 0.5 (gl_FragCoord.xy, y down)
@@ -89,30 +92,11 @@ struct WideFragment {
 
 namespace detail {
 
-template <class T>
-struct wide_member;
-template <>
-struct wide_member<float> {
-  using type = WFloat;
-};
-template <>
-struct wide_member<vec2> {
-  using type = WVec2;
-};
-template <>
-struct wide_member<vec3> {
-  using type = WVec3;
-};
-template <>
-struct wide_member<vec4> {
-  using type = WVec4;
-};
-
 template <class V, class WV, std::size_t... I>
 constexpr bool wide_members_match(std::index_sequence<I...>) {
   using Scalar = decltype(member_types(std::declval<V&>()));
   using Wide = decltype(member_types(std::declval<WV&>()));
-  return (std::is_same_v<typename wide_member<std::remove_cvref_t<std::tuple_element_t<I, Scalar>>>::type,
+  return (std::is_same_v<typename wide_counterpart<std::remove_cvref_t<std::tuple_element_t<I, Scalar>>>::type,
                          std::remove_cvref_t<std::tuple_element_t<I, Wide>>> &&
           ...);
 }
@@ -214,34 +198,62 @@ WV WideFragment<V, WV>::quad_derivative(int axis, const WMask& lanes) const {
   return make(out);
 }
 
-// A shader with a wide path: WideVaryings matching Varyings member for member, and
-// fragment(const WideFragment<Varyings, WideVaryings>&) returning WideColor.
+// A shader's varyings over 8 lanes: VaryingsOf<WFloat> for a shader written once over the lane
+// type (shader.hpp), else the WideVaryings it spells out; void for a scalar-only shader.
+namespace detail {
+template <class Shader>
+consteval auto wide_varyings_type() {
+  if constexpr (requires { typename Shader::WideVaryings; })
+    return std::type_identity<typename Shader::WideVaryings>{};
+  else if constexpr (requires { typename Shader::template VaryingsOf<WFloat>; })
+    return std::type_identity<typename Shader::template VaryingsOf<WFloat>>{};
+  else
+    return std::type_identity<void>{};
+}
+}  // namespace detail
+template <class Shader>
+using wide_varyings_of = typename decltype(detail::wide_varyings_type<Shader>())::type;
+
+// A shader with a wide path: wide varyings matching Varyings member for member, and a
+// fragment(const WideFragment<Varyings, wide varyings>&) returning WideColor.
 template <class Shader>
 concept has_wide_fragment = requires(const Shader& s) {
-  typename Shader::WideVaryings;
-  requires detail::wide_varyings_match<typename Shader::Varyings, typename Shader::WideVaryings>();
+  requires !std::is_void_v<wide_varyings_of<Shader>>;
+  requires detail::wide_varyings_match<typename Shader::Varyings, wide_varyings_of<Shader>>();
   {
-    s.fragment(std::declval<const WideFragment<typename Shader::Varyings, typename Shader::WideVaryings>&>())
+    s.fragment(std::declval<const WideFragment<typename Shader::Varyings, wide_varyings_of<Shader>>&>())
   } -> std::same_as<WideColor>;
 };
 
-// A shader whose wide fragment() is there but wrong is told so: WideVaryings that do not match
-// Varyings, or a wide fragment() that does not return WideColor. One without a callable wide
-// fragment() (none, or hidden by a derived shader's own scalar fragment()) takes the scalar path.
+// A shader whose wide fragment() is there but wrong is told so: wide varyings that do not match
+// Varyings (VaryingsOf<float> must be Varyings), or a wide fragment() that does not return
+// WideColor. One without a callable wide fragment() (none, or hidden by a derived shader's own
+// scalar fragment()) takes the scalar path.
 template <class Shader>
 consteval bool check_wide_fragment() {
-  if constexpr (requires { typename Shader::WideVaryings; }) {
-    static_assert(detail::wide_varyings_match<typename Shader::Varyings, typename Shader::WideVaryings>(),
-                  "WideVaryings must have Varyings' members in the same order, float as glass::WFloat and "
-                  "glm::vecN as glass::WVecN");
-    using Argument = WideFragment<typename Shader::Varyings, typename Shader::WideVaryings>;
+  if constexpr (requires { typename Shader::template VaryingsOf<float>; })
+    static_assert(std::is_same_v<typename Shader::template VaryingsOf<float>, typename Shader::Varyings>,
+                  "a shader written once over the lane type declares `using Varyings = VaryingsOf<float>;`");
+  if constexpr (!std::is_void_v<wide_varyings_of<Shader>>) {
+    using WV = wide_varyings_of<Shader>;
+    static_assert(detail::wide_varyings_match<typename Shader::Varyings, WV>(),
+                  "the wide varyings must have Varyings' members in the same order, float as glass::WFloat and "
+                  "glm::vecN as glass::WVecN (write them once: template <class F> struct VaryingsOf, with "
+                  "glass::Vec3<F> members)");
+    using Argument = WideFragment<typename Shader::Varyings, WV>;
     if constexpr (requires(const Shader& s, const Argument& f) { s.fragment(f); })
       static_assert(std::is_same_v<decltype(std::declval<const Shader&>().fragment(std::declval<const Argument&>())),
                                    WideColor>,
-                    "the wide fragment(const glass::WideFragment<Varyings, WideVaryings>&) must return glass::WideColor");
+                    "the wide fragment() must return glass::WideColor (written once: glass::FragmentColor<Frag>)");
   }
   return true;
 }
+
+// A trace is of one fragment (a traced draw takes the scalar path): in lanes, trace() records nothing.
+inline void trace(const char*, const WFloat&) {}
+inline void trace(const char*, const WVec2&) {}
+inline void trace(const char*, const WVec3&) {}
+inline void trace(const char*, const WVec4&) {}
 
 inline WMask lanes_of(std::uint32_t bits) {
   const WInt lane([](auto i) { return int(i); });
@@ -267,7 +279,7 @@ GLASS_FLATTEN_BLOCK inline void process_block(RenderTarget& target, const Shader
                                                const QuadBlock& b, const DrawOptions& options, bool depth_test,
                                                std::uint32_t primitive_id, DrawStats& stats) {
   using V = varyings_of<Shader>;
-  using WV = typename Shader::WideVaryings;
+  using WV = wide_varyings_of<Shader>;
   constexpr int N = varying_count<V>;
   stats.fragments_generated += std::uint64_t(std::popcount(b.covered));
   const WFloat l0 = edge_lanes(b, 0) * t.inv_area2, l1 = edge_lanes(b, 1) * t.inv_area2,

@@ -5,12 +5,11 @@
 //   textured             any of the base-colour, metallic-roughness, occlusion and emissive textures:
 //                        uv varyings and pbr_material_at (each texture read only if it is bound)
 //   normal_map           tangent varyings and the normal map through the tangent frame (uv too)
-//   point_lights         the loop over point lights
-//   directional_lights   the loop over directional lights
 //
-// 16 variants. Each computes what PbrShader computes, through the same functions (pbr_material_at,
-// pbr_normal, pbr_shade), so their images are the same bit for bit (tests/pbr_scene_test.cpp).
-// Scalar only, like PbrShader: draw() takes its scalar path.
+// 4 variants (render_variants.hpp's table); the lights are run-time loops. Each computes what
+// PbrShader computes, through the same functions (pbr_material_at, pbr_normal, pbr_shade), so
+// their images are the same bit for bit (tests/file_materials_test.cpp). Scalar only, like
+// PbrShader: draw() takes its scalar path.
 #pragma once
 
 #include <optional>
@@ -26,15 +25,15 @@ namespace pbr_varyings {
 // PbrShader's values either way.
 template <Features F>
 constexpr auto pick() {
-  if constexpr (F.normal_map) return scene_varyings::MappedSurface{};
-  else if constexpr (F.textured) return scene_varyings::TexturedSurface{};
-  else return scene_varyings::Surface{};
+  if constexpr (F.normal_map) return scene_varyings::MappedSurface<float>{};
+  else if constexpr (F.textured) return scene_varyings::TexturedSurface<float>{};
+  else return scene_varyings::Surface<float>{};
 }
 }  // namespace pbr_varyings
 
 template <Features F>
 struct PbrSceneShader {
-  static_assert(F.model == ShadingModel::pbr);
+  static_assert(F.model == ShadingModel::pbr && F == variant_of(F));
   using Varyings = decltype(pbr_varyings::pick<F>());
 
   PbrShader uniforms;  // the reference's uniforms, as pbr_shader(ObjectContext) sets them (render.hpp)
@@ -70,7 +69,7 @@ struct PbrSceneShader {
     vec3 n;
     if constexpr (F.normal_map) n = pbr_normal(in.normal, in.tangent, maps, in.uv, dx, dy, flip);
     else n = pbr_normal(in.normal, vec4(0), maps, vec2(0), dx, dy, flip);  // maps.normal unbound: not read
-    return vec4(pbr_shade<F.point_lights, F.directional_lights>(*u.lights, m, in.world_position, n, u.eye), 1.0f);
+    return vec4(pbr_shade(*u.lights, m, in.world_position, n, u.eye), 1.0f);
   }
 };
 

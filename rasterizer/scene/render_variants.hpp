@@ -1,7 +1,22 @@
 // render()'s compile-time dispatch: a material's runtime Features to the one SceneShader<F>
-// instantiation that has exactly them. One translation unit per shading model
-// (render_variants_<model>.cpp) instantiates that model's variants, so the 34 variants (and pbr's 16)
-// compile in parallel rather than in one long file.
+// (or PbrSceneShader<F>) instantiation that has exactly its compile-time part. One translation
+// unit per shading model (render_variants_<model>.cpp) instantiates that model's variants, so
+// they compile in parallel rather than in one long file.
+//
+// The variant space, in one table (Filament's Variant.h is the model). An axis is compile-time
+// only where it changes the varyings or the per-fragment (or per-vertex) work; everything else is
+// a run-time loop or value, which costs nothing when a scene does not use it.
+//
+//   axis         compile-time for                        what it changes
+//   model        all (6)                                 the varyings, vertex() and fragment()
+//   textured     all                                     uv varyings, a texture_grad per fragment
+//   specular     flat, gouraud, phong, normal_mapped     the lobe per fragment (per vertex for flat and
+//                                                        gouraud, whose textured varyings split the light)
+//   normal_map   pbr                                     tangent varyings, the normal map read
+//   (lights)     none: a loop over each kind's vector    run time; an empty vector is an empty loop
+//
+//   unlit 2 (textured) + flat, gouraud, phong, normal_mapped 4 each (textured × specular)
+//   + pbr 4 (textured × normal_map) = 22 variants: kVariantCount, counted by the test of this table.
 #pragma once
 
 #include <cstddef>
@@ -36,23 +51,36 @@ void branch(bool v, Next&& next) {
   else next(std::false_type{});
 }
 
-// fn(std::integral_constant<Features, F>{}) for the F equal to `f`, with f.model == M. Unlit
-// variants have no specular term and no lights, so those combinations are not compiled.
+// fn(std::integral_constant<Features, F>{}) for the F equal to variant_of(f), with f.model == M:
+// the table above. Unlit variants have no specular term, pbr ones no specular flag (the BRDF has
+// its own lobe); only pbr has the normal_map axis (normal_mapped has it by its model).
 template <ShadingModel M, class Fn>
 void with_variant(const Features& f, Fn&& fn) {
+  constexpr bool has_specular_axis = M != ShadingModel::unlit && M != ShadingModel::pbr;
+  constexpr bool has_normal_map_axis = M == ShadingModel::pbr;
   branch(f.textured, [&](auto textured) {
-    branch(f.specular, [&](auto specular) {
-      branch(f.point_lights, [&](auto points) {
-        branch(f.directional_lights, [&](auto directionals) {
-          constexpr Features F{M, decltype(textured)::value, decltype(specular)::value, decltype(points)::value,
-                               decltype(directionals)::value, false};
-          if constexpr (M != ShadingModel::unlit || (!F.specular && !F.point_lights && !F.directional_lights))
-            fn(std::integral_constant<Features, F>{});
-        });
+    branch(has_specular_axis && f.specular, [&](auto specular) {
+      branch(has_normal_map_axis && f.normal_map, [&](auto mapped) {
+        constexpr Features F{M, decltype(textured)::value, decltype(specular)::value, false, false,
+                             decltype(mapped)::value};
+        if constexpr ((has_specular_axis || !F.specular) && (has_normal_map_axis || !F.normal_map))
+          fn(std::integral_constant<Features, F>{});
       });
     });
   });
 }
+
+// How many variants the table compiles: with_variant's, counted at compile time.
+template <ShadingModel M>
+consteval int variants_of_model() {
+  constexpr bool s = M != ShadingModel::unlit && M != ShadingModel::pbr, n = M == ShadingModel::pbr;
+  return 2 * (s ? 2 : 1) * (n ? 2 : 1);
+}
+inline constexpr int kVariantCount = variants_of_model<ShadingModel::unlit>() + variants_of_model<ShadingModel::flat>() +
+                                     variants_of_model<ShadingModel::gouraud>() + variants_of_model<ShadingModel::phong>() +
+                                     variants_of_model<ShadingModel::normal_mapped>() +
+                                     variants_of_model<ShadingModel::pbr>();
+static_assert(kVariantCount == 22, "the variant table above says 22: keep the two in agreement");
 
 template <ShadingModel M>
 void draw_variant_impl(RenderJob& job, std::size_t object, std::size_t mesh, const Features& features) {

@@ -19,6 +19,7 @@
 
 #include "../error.hpp"
 #include "../math.hpp"
+#include "../wide.hpp"
 #include "../texture/image.hpp"
 #include "../texture/sampler.hpp"
 
@@ -36,24 +37,29 @@ inline constexpr float kNormalMapMinLength = 1.0f / 64.0f;
 namespace detail {
 // normalize(v) for any finite v, or `fallback` when |v| < min_length or v is not finite.
 // Scales by the largest component first, so huge finite vectors do not overflow the length.
-inline vec3 normalize_or(vec3 v, vec3 fallback, float min_length) {
-  if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) return fallback;  // std::max drops NaN
-  const float m = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
-  if (!(m > 0)) return fallback;
-  const vec3 s = v / m;                                // largest component ±1 exactly
-  const float l = glm::length(s);                      // in [1, √3]
-  if (!(m * l >= min_length)) return fallback;
-  return s / l;
+// Written once over the lane type (wide.hpp): V is a glm::vec3 or a WVec3.
+template <class V>
+inline V normalize_or(const V& v, const V& fallback, float min_length) {
+  using F = lane_t<V>;
+  const auto finite = isfinite(v.x) && isfinite(v.y) && isfinite(v.z);  // std::max drops NaN
+  const F m = max(max(abs(v.x), abs(v.y)), abs(v.z));
+  const V s = v / m;                                   // largest component ±1 exactly
+  const F l = length(s);                               // in [1, √3]
+  const auto ok = finite && m > 0.0f && m * l >= min_length;
+  return select(ok, s / l, fallback);
 }
 }  // namespace detail
 
 // The lecture's n = rgb × 2 − 1, with green negated for the DirectX convention, then
 // renormalised. (0.5, 0.5, 1) decodes exactly to (0, 0, 1). Alpha is ignored. A texel
 // decoding shorter than kNormalMapMinLength, or with a NaN or infinite channel, decodes to
-// `fallback` (as given: pass the geometric normal in tangent space, (0, 0, 1)).
-inline vec3 decode_normal(vec4 texel, NormalMapConvention convention = NormalMapConvention::opengl,
-                          vec3 fallback = vec3(0, 0, 1)) {
-  vec3 n = vec3(texel) * 2.0f - 1.0f;
+// `fallback` (as given: pass the geometric normal in tangent space, (0, 0, 1)). One texel (a
+// glm::vec4) or 8 lanes of them (a WVec4).
+template <class V4>
+inline Vec3<lane_t<V4>> decode_normal(const V4& texel, NormalMapConvention convention = NormalMapConvention::opengl,
+                                      const Vec3<lane_t<V4>>& fallback = Vec3<lane_t<V4>>(vec3(0, 0, 1))) {
+  using V = Vec3<lane_t<V4>>;
+  V n = xyz(texel) * 2.0f - V(vec3(1.0f));
   if (convention == NormalMapConvention::directx) n.y = -n.y;
   return detail::normalize_or(n, fallback, kNormalMapMinLength);
 }

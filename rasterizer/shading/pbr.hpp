@@ -105,14 +105,12 @@ inline vec3 pbr_brdf(const PbrMaterial& material, vec3 n, vec3 l, vec3 v) {
 
 // The colour leaving surface point p with unit normal n towards `eye`:
 // emissive + ambient · base · occlusion + Σ lights E · f(l, v) · (n·l), the lights as shade()'s
-// (for_each_light, reflectance.hpp). Points / Directionals false leave that loop out (the scene
-// layer's variants, scene/pbr_scene_shader.hpp): for lights that exist, the same sum in the same order.
-template <bool Points = true, bool Directionals = true>
+// (for_each_light, reflectance.hpp).
 inline vec3 pbr_shade(const Lights& lights, const PbrMaterial& material, vec3 p, vec3 n, vec3 eye) {
   const vec3 v = safe_normalize(eye - p, n);
   const PbrMaterial m = clamped(material);
   vec3 c = m.emissive + lights.ambient * m.base_color * m.occlusion;
-  for_each_light<Points, Directionals>(lights, p, [&](vec3 l, vec3 irradiance) {
+  for_each_light(lights, p, true, [&](vec3 l, vec3 irradiance, bool) {
     c += irradiance * detail::pbr_brdf_of_clamped(m, n, l, v) * std::max(glm::dot(n, l), 0.0f);
   });
   return c;

@@ -9,44 +9,71 @@
 
 #include "../glass_math.hpp"
 #include "../math.hpp"
+#include "../wide.hpp"
 #include "../pipeline/counters.hpp"
 #include "lights.hpp"
 
 namespace glass {
 
-// normalize(v), or `fallback` when v has no direction: zero, denormal (every component under
-// 1e-30), or not finite. |v|² under- or overflows float when |v| is outside about [1e-19, 1e19];
-// there v is first scaled by its largest component (as normal_map.hpp's normalize_or does), so
-// a tiny or huge finite vector still gives its direction at unit length. In between it is
-// v / |v|, the plain formula.
-inline vec3 safe_normalize(vec3 v, vec3 fallback = vec3(0, 0, 1)) {
-  const float len = glm::length(v);
-  if (len >= 1e-18f && len <= 1e18f) return v / len;  // |v|² a normal float (false for NaN)
+namespace detail {
+// safe_normalize's rare case, one lane: v is zero, denormal, huge or not finite.
+inline vec3 safe_normalize_rare(vec3 v, vec3 fallback) {
   if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) return fallback;
   const float m = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
   if (!(m >= 1e-30f)) return fallback;
   const vec3 s = v / m;  // largest component ±1: |s| in [1, √3]
   return s / glm::length(s);
 }
+}  // namespace detail
+
+// Every function below is written once over the lane type (wide.hpp, "One body, two lane
+// types"): V is glm::vec3 (one fragment, the code to step through) or WVec3 (8 lanes, the
+// same bits per lane; tests/reflectance_test.cpp compares them on every kind of input). A
+// mask `active` names the lanes whose results are used; a float caller leaves it at true.
+
+// normalize(v), or `fallback` when v has no direction: zero, denormal (every component under
+// 1e-30), or not finite. |v|² under- or overflows float when |v| is outside about [1e-19, 1e19];
+// there v is first scaled by its largest component (as normal_map.hpp's normalize_or does), so
+// a tiny or huge finite vector still gives its direction at unit length. In between it is
+// v / |v|, the plain formula.
+template <class V>
+inline V safe_normalize(const V& v, const V& fallback = V(vec3(0, 0, 1)), const mask_t<V>& active = mask_t<V>(true)) {
+  const auto len = length(v);
+  const auto ok = len >= 1e-18f && len <= 1e18f;  // |v|² a normal float (false for NaN)
+  V r = v / len;
+  for_each_lane(active && !ok, [&](int i) { set_lane(r, i, detail::safe_normalize_rare(lane(v, i), lane(fallback, i))); });
+  return r;
+}
 
 // Lambert: max(n·l, 0).
-inline float lambert(vec3 n, vec3 l) { return std::max(glm::dot(n, l), 0.0f); }
+template <class V>
+inline lane_t<V> lambert(const V& n, const V& l) {
+  return max(dot(n, l), lane_t<V>(0.0f));
+}
 
 // Phong (1975): (r·v)^s with r = reflect(−l, n) = 2(n·l)n − l; zero on the dark side
 // (n·l <= 0). pow(0, 0) is taken as 1, so s = 0 is a constant lobe on the lit side.
-inline float phong_specular(vec3 n, vec3 l, vec3 v, float s) {
-  if (glm::dot(n, l) <= 0) return 0;
-  const vec3 r = 2.0f * glm::dot(n, l) * n - l;
-  const float rv = std::max(glm::dot(r, v), 0.0f);
-  return s == 0 ? 1.0f : glass::pow(rv, s);
+template <class V>
+inline lane_t<V> phong_specular(const V& n, const V& l, const V& v, float s) {
+  using F = lane_t<V>;
+  const F nl = dot(n, l);
+  const auto lit = !(nl <= 0.0f);
+  if (none_of(lit)) return F(0.0f);
+  const V r = (2.0f * nl) * n - l;
+  const F rv = max(dot(r, v), F(0.0f));
+  return select(lit, s == 0 ? F(1.0f) : glass::pow(rv, F(s)), F(0.0f));
 }
 
 // Blinn-Phong (Blinn 1977): (n·h)^s with h = normalize(l + v); zero on the dark side.
-inline float blinn_phong_specular(vec3 n, vec3 l, vec3 v, float s) {
-  if (glm::dot(n, l) <= 0) return 0;
-  const vec3 h = safe_normalize(l + v, n);  // l = −v: no half vector; take the normal
-  const float nh = std::max(glm::dot(n, h), 0.0f);
-  return s == 0 ? 1.0f : glass::pow(nh, s);
+template <class V>
+inline lane_t<V> blinn_phong_specular(const V& n, const V& l, const V& v, float s,
+                                      const mask_t<V>& active = mask_t<V>(true)) {
+  using F = lane_t<V>;
+  const auto lit = !(dot(n, l) <= 0.0f);
+  if (none_of(lit)) return F(0.0f);
+  const V h = safe_normalize(l + v, n, active && lit);  // l = −v: no half vector; take the normal
+  const F nh = max(dot(n, h), F(0.0f));
+  return select(lit, s == 0 ? F(1.0f) : glass::pow(nh, F(s)), F(0.0f));
 }
 
 enum class Specular { none, phong, blinn_phong };
@@ -61,49 +88,64 @@ struct Material {
 // 1 / (c + l·d + q·d²) for a point light at distance d, at most kMaxAttenuation (a surface at
 // the light, d → 0 with c = 0, would otherwise be lit infinitely: settings.hpp); 1 without attenuation.
 inline constexpr float kMaxAttenuation = 1e12f;
-inline float attenuation(const PointLight& light, float d) {
-  const float k = light.constant + light.linear * d + light.quadratic * d * d;
-  return k > 0 ? std::min(1.0f / k, kMaxAttenuation) : 1.0f;
+template <LaneType F>
+inline F attenuation(const PointLight& light, const F& d) {
+  const F k = light.constant + light.linear * d + light.quadratic * d * d;
+  return select(k > 0.0f, min(1.0f / k, F(kMaxAttenuation)), F(1.0f));
 }
+inline float attenuation(const PointLight& light, float d) { return attenuation<float>(light, d); }
 
 // One light's term, before its radiance: diffuse·lambert + specular·lobe, for unit n, l, v
 // in any one space (world space in shade(), tangent space in the normal-mapping shader).
-// Counted as one lighting evaluation (counters.hpp).
-inline vec3 reflected(const Material& m, vec3 n, vec3 l, vec3 v) {
-  ++counters().lighting_evaluations;
-  float spec = 0;
+// `diffuse` is m.diffuse, or a textured material's diffuse × texel. Counted as one lighting
+// evaluation per lane in `counted` (counters.hpp).
+template <class V>
+inline V reflected(const Material& m, const V& diffuse, const V& n, const V& l, const V& v,
+                   const mask_t<V>& active = mask_t<V>(true), const mask_t<V>& counted = mask_t<V>(true)) {
+  using F = lane_t<V>;
+  counters().lighting_evaluations += std::uint64_t(count_lanes(counted));
+  F spec(0.0f);
   if (m.specular_model == Specular::phong) spec = phong_specular(n, l, v, m.shininess);
-  if (m.specular_model == Specular::blinn_phong) spec = blinn_phong_specular(n, l, v, m.shininess);
-  return m.diffuse * lambert(n, l) + m.specular * spec;
+  if (m.specular_model == Specular::blinn_phong) spec = blinn_phong_specular(n, l, v, m.shininess, active);
+  return diffuse * lambert(n, l) + m.specular * spec;
 }
+inline vec3 reflected(const Material& m, vec3 n, vec3 l, vec3 v) { return reflected(m, m.diffuse, n, l, v); }
 
-// fn(l, radiance) for each light as it reaches surface point p: every point light (l the unit
-// direction towards it, radiance its colour times its attenuation; a point light at p itself has no
-// direction and contributes nothing), then every directional one (l towards where it comes from).
-// Points / Directionals false leave that loop out (the scene layer's variants). shade(), pbr_shade()
-// and the scene shaders all light through it, so they sum the same terms in the same order.
-template <bool Points = true, bool Directionals = true, class Fn>
-inline void for_each_light(const Lights& lights, vec3 p, Fn&& fn) {
-  if constexpr (Points) {
-    for (const PointLight& light : lights.points) {
-      const vec3 to_light = light.position - p;
-      const float d = glm::length(to_light);
-      if (!(d > 0)) continue;
-      fn(safe_normalize(to_light), light.color * attenuation(light, d));  // to_light / d, also when d under- or overflows
-    }
+// fn(l, radiance, lit) for each light as it reaches surface point p: every point light (l the
+// unit direction towards it, radiance its colour times its attenuation), then every directional
+// one (l towards where it comes from). `lit` is the lanes of `active` the light reaches: a point
+// light at p itself has no direction and reaches none (one fragment: fn is not called). shade(),
+// pbr_shade() and the scene shaders all light through it, so they sum the same terms in the same
+// order; a scene without lights of a kind runs an empty loop (what it does not use costs nothing).
+template <class V, class Fn>
+inline void for_each_light(const Lights& lights, const V& p, const mask_t<V>& active, Fn&& fn) {
+  for (const PointLight& light : lights.points) {
+    const V to_light = light.position - p;
+    const auto d = length(to_light);
+    const auto lit = active && d > 0.0f;
+    if (none_of(lit)) continue;
+    fn(safe_normalize(to_light, V(vec3(0, 0, 1)), lit), light.color * attenuation(light, d), lit);  // to_light / d, also when d under- or overflows
   }
-  if constexpr (Directionals) {
-    for (const DirectionalLight& light : lights.directionals) fn(safe_normalize(-light.direction), light.color);
-  }
+  for (const DirectionalLight& light : lights.directionals)
+    fn(V(safe_normalize(-light.direction)), V(light.color), active);
 }
 
 // The colour reflected at a surface point p with normal n seen from `eye`:
 // ambient·diffuse + Σ lights reflected(m, n, l, v)·colour·attenuation.
-inline vec3 shade(const Lights& lights, const Material& m, vec3 p, vec3 n, vec3 eye) {
-  const vec3 v = safe_normalize(eye - p, n);
-  vec3 c = lights.ambient * m.diffuse;
-  for_each_light(lights, p, [&](vec3 l, vec3 radiance) { c += radiance * reflected(m, n, l, v); });
+template <class V>
+inline V shade(const Lights& lights, const Material& m, const V& diffuse, const V& p, const V& n, const vec3& eye,
+               const mask_t<V>& active = mask_t<V>(true)) {
+  const V v = safe_normalize(eye - p, n, active);
+  V c = lights.ambient * diffuse;
+  for_each_light(lights, p, active, [&](const V& l, const V& radiance, const mask_t<V>& lit) {
+    c = select(lit, c + radiance * reflected(m, diffuse, n, l, v, lit, lit), c);
+  });
   return c;
+}
+template <class V>
+inline V shade(const Lights& lights, const Material& m, const V& p, const V& n, const vec3& eye,
+               const mask_t<V>& active = mask_t<V>(true)) {
+  return shade(lights, m, V(m.diffuse), p, n, eye, active);
 }
 
 }  // namespace glass

@@ -45,10 +45,9 @@ float footprint_texels(const Texture& t, vec2 duv_dx, vec2 duv_dy);
 // non-finite footprint selects the coarsest level, a zero one the base level.
 float texture_lod(const Texture& t, const SamplerState& s, vec2 duv_dx, vec2 duv_dy);
 
-inline vec4 texture(const Sampler2D& sampler, vec2 uv);
-inline vec4 texture2D(const Sampler2D& sampler, vec2 uv) { return texture(sampler, uv); }
-inline vec4 texture_lod(const Sampler2D& sampler, vec2 uv, float lod);  // GLSL textureLod
-inline vec4 texture_grad(const Sampler2D& sampler, vec2 uv, vec2 duv_dx, vec2 duv_dy);
+// texture(sampler, uv), texture2D, texture_lod(sampler, uv, lod) (GLSL's textureLod) and
+// texture_grad(sampler, uv, duv_dx, duv_dy) are defined in sampler_inline.hpp, once for a
+// glm::vec2 uv and for 8 lanes of them (a WVec2 and the mask of lanes to read).
 
 // The pieces, for tests and for students.
 // Wraps integer texel index i into [0, size), or −1 for "outside" under clamp_to_border.

@@ -18,10 +18,12 @@
 
 namespace glass {
 
-struct FlatShader {
-  struct Varyings {
-    vec3 color;  // the vertex's lit colour; only the provoking vertex's is used
+struct FlatShader {  // fragment() written once over the lane type (pipeline/shader.hpp)
+  template <class F>
+  struct VaryingsOf {
+    Vec3<F> color;  // the vertex's lit colour; only the provoking vertex's is used
   };
+  using Varyings = VaryingsOf<float>;
   mat4 model{1}, view_projection{1};
   mat3 normals{1};  // normal_matrix(model)
   const Lights* lights = nullptr;
@@ -32,16 +34,12 @@ struct FlatShader {
     const LitVertex v = light_vertex(in, model, view_projection, normals, *lights, material, eye);
     return {v.clip_position, {v.color}};
   }
-  std::optional<vec4> fragment(const Fragment<Varyings>& f) const {
+  template <class Frag>
+  FragmentColor<Frag> fragment(const Frag& f) const {
+    using F = typename Frag::Lane;
     const vec3 lit = f.flat().color;
     trace("lit colour (the provoking vertex's, from the vertex stage)", lit);
-    return vec4(lit, 1.0f);
-  }
-  struct WideVaryings {  // the same, 8 pixels at a time (pipeline/wide_fragment.hpp)
-    WVec3 color;
-  };
-  WideColor fragment(const WideFragment<Varyings, WideVaryings>& f) const {
-    return {WVec4(WVec3(f.flat().color), WFloat(1.0f))};
+    return {Vec4<F>(Vec3<F>(lit), F(1.0f))};
   }
 };
 

@@ -24,10 +24,12 @@ inline LitVertex light_vertex(const MeshVertex& in, const mat4& model, const mat
   return {view_projection * world, shade(lights, material, vec3(world), n, eye)};
 }
 
-struct GouraudShader {
-  struct Varyings {
-    vec3 color;
+struct GouraudShader {  // fragment() written once over the lane type (pipeline/shader.hpp)
+  template <class F>
+  struct VaryingsOf {
+    Vec3<F> color;
   };
+  using Varyings = VaryingsOf<float>;
   mat4 model{1}, view_projection{1};
   mat3 normals{1};  // normal_matrix(model)
   const Lights* lights = nullptr;
@@ -38,12 +40,10 @@ struct GouraudShader {
     const LitVertex v = light_vertex(in, model, view_projection, normals, *lights, material, eye);
     return {v.clip_position, {v.color}};
   }
-  std::optional<vec4> fragment(const Fragment<Varyings>& f) const { return vec4(f.varyings.color, 1.0f); }
-  struct WideVaryings {  // the same, 8 pixels at a time (pipeline/wide_fragment.hpp)
-    WVec3 color;
-  };
-  WideColor fragment(const WideFragment<Varyings, WideVaryings>& f) const {
-    return {WVec4(f.varyings.color, WFloat(1.0f))};
+  template <class Frag>
+  FragmentColor<Frag> fragment(const Frag& f) const {
+    using F = typename Frag::Lane;
+    return {Vec4<F>(f.varyings.color, F(1.0f))};
   }
 };
 

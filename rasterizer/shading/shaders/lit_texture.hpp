@@ -20,16 +20,19 @@
 #include "../../pipeline/shader.hpp"
 #include "../../texture/sampler.hpp"
 #include "../../pipeline/wide_fragment.hpp"
-#include "../../texture/sampler_wide.hpp"
 
 namespace glass {
 
+// Written once over the lane type (pipeline/shader.hpp): F = float is one fragment, the code
+// to step through beside the lecture's; F = WFloat is 8 of them, bit for bit the same colours.
 struct LitTextureShader {
-  struct Varyings {
-    vec2 texture_coord;
-    vec3 transformed_normal;
-    vec3 position;
+  template <class F>
+  struct VaryingsOf {
+    Vec2<F> texture_coord;
+    Vec3<F> transformed_normal;
+    Vec3<F> position;
   };
+  using Varyings = VaryingsOf<float>;
   mat4 model{1}, view_projection{1};
   mat3 normals{1};  // normal_matrix(model)
   bool use_lighting = true, use_textures = true;
@@ -42,46 +45,23 @@ struct LitTextureShader {
     const vec4 position = model * vec4(in.position, 1.0f);
     return {view_projection * position, {in.uv, normals * in.normal, vec3(position)}};
   }
-  std::optional<vec4> fragment(const Fragment<Varyings>& f) const {
-    vec3 light_weighting(1.0f);
+  template <class Frag>
+  FragmentColor<Frag> fragment(const Frag& f) const {
+    using F = typename Frag::Lane;
+    Vec3<F> light_weighting(vec3(1.0f));
     if (use_lighting) {
-      ++counters().lighting_evaluations;
+      counters().lighting_evaluations += std::uint64_t(count_lanes(f.active));
       // GLSL leaves normalize(0) undefined (here it is NaN): a zero normal, or a light at the
       // shaded point, has no direction and adds no diffuse light. Otherwise the lecture's formula.
-      const vec3 normal = f.varyings.transformed_normal, to_light = point_lighting_location - f.varyings.position;
-      float diffuse = 0.0f;
-      if (glm::dot(normal, normal) > 0 && glm::dot(to_light, to_light) > 0) {
-        const vec3 n = glm::normalize(normal);
-        const vec3 l = glm::normalize(to_light);
-        diffuse = std::max(glm::dot(n, l), 0.0f);
-      }
+      const Vec3<F> normal = f.varyings.transformed_normal, to_light = point_lighting_location - f.varyings.position;
+      const auto lit = dot(normal, normal) > 0.0f && dot(to_light, to_light) > 0.0f;
+      const Vec3<F> n = normalize(normal);
+      const Vec3<F> l = normalize(to_light);
+      const F diffuse = select(lit, max(dot(n, l), F(0.0f)), F(0.0f));
       light_weighting = ambient_color + point_lighting_color * diffuse;
     }
-    const vec4 fragment_color = use_textures ? texture2D(sampler, f.varyings.texture_coord) : vec4(1.0f);
-    return vec4(vec3(fragment_color) * light_weighting, fragment_color.a);
-  }
-
-  // The same, 8 pixels at a time (pipeline/wide_fragment.hpp): bit for bit the scalar colour.
-  struct WideVaryings {
-    WVec2 texture_coord;
-    WVec3 transformed_normal;
-    WVec3 position;
-  };
-  WideColor fragment(const WideFragment<Varyings, WideVaryings>& f) const {
-    WVec3 light_weighting(vec3(1.0f));
-    if (use_lighting) {
-      counters().lighting_evaluations += std::uint64_t(stdx::popcount(f.active));
-      const WVec3 normal = f.varyings.transformed_normal, to_light = point_lighting_location - f.varyings.position;
-      const WMask lit = dot(normal, normal) > 0.0f && dot(to_light, to_light) > 0.0f;
-      // glm::normalize(v) is v * inversesqrt(dot(v, v)), and inversesqrt(x) is 1 / sqrt(x).
-      const WVec3 n = normal * (1.0f / stdx::sqrt(dot(normal, normal)));
-      const WVec3 l = to_light * (1.0f / stdx::sqrt(dot(to_light, to_light)));
-      const WFloat diffuse = select(lit, max(dot(n, l), WFloat(0.0f)), WFloat(0.0f));
-      light_weighting = ambient_color + point_lighting_color * diffuse;
-    }
-    const WVec4 fragment_color =
-        use_textures ? texture2D(sampler, f.varyings.texture_coord, f.active) : WVec4(vec4(1.0f));
-    return {WVec4(fragment_color.xyz() * light_weighting, fragment_color.w)};
+    const Vec4<F> fragment_color = use_textures ? texture2D(sampler, f.varyings.texture_coord, f.active) : Vec4<F>(vec4(1.0f));
+    return {Vec4<F>(xyz(fragment_color) * light_weighting, fragment_color.w)};
   }
 };
 

@@ -42,9 +42,7 @@
 #include "../../geometry/tangents.hpp"
 #include "../../pipeline/shader.hpp"
 #include "../../texture/sampler.hpp"
-#include "../../texture/sampler_wide.hpp"
 #include "../../pipeline/wide_fragment.hpp"
-#include "../reflectance_wide.hpp"
 #include "../camera.hpp"
 #include "../normal_map.hpp"
 #include "../reflectance.hpp"
@@ -53,16 +51,34 @@ namespace glass {
 
 namespace detail {
 
-// The material with its diffuse colour multiplied by the base-colour texel, when there is a texture.
-inline Material textured(Material m, const Sampler2D& base_color, vec2 uv, vec2 duv_dx, vec2 duv_dy) {
-  if (base_color.texture) m.diffuse *= vec3(texture_grad(base_color, uv, duv_dx, duv_dy));
-  return m;
+// The material's diffuse colour, multiplied by the base-colour texel when there is a texture.
+template <class V2>
+inline Vec3<lane_t<V2>> textured_diffuse(const Material& m, const Sampler2D& base_color, const V2& uv,
+                                         const V2& duv_dx, const V2& duv_dy, const mask_t<V2>& active) {
+  using V = Vec3<lane_t<V2>>;
+  if (!base_color.texture) return V(m.diffuse);
+  return m.diffuse * xyz(texture_grad(base_color, uv, duv_dx, duv_dy, active));
 }
 
 // The tangent-space normal at uv: decode_normal of the filtered texel, or (0, 0, 1) without a map.
-inline vec3 map_normal(const Sampler2D& map, NormalMapConvention convention, vec2 uv, vec2 duv_dx, vec2 duv_dy) {
-  if (!map.texture) return vec3(0, 0, 1);
-  return decode_normal(texture_grad(map, uv, duv_dx, duv_dy), convention, vec3(0, 0, 1));
+template <class V2>
+inline Vec3<lane_t<V2>> map_normal(const Sampler2D& map, NormalMapConvention convention, const V2& uv,
+                                   const V2& duv_dx, const V2& duv_dy, const mask_t<V2>& active) {
+  using V = Vec3<lane_t<V2>>;
+  if (!map.texture) return V(vec3(0, 0, 1));
+  return decode_normal(texture_grad(map, uv, duv_dx, duv_dy, active), convention, V(vec3(0, 0, 1)));
+}
+
+// TBN · n_t with the frame rebuilt from the interpolated normal and tangent (tangent_frame,
+// geometry/tangents.hpp). The frame is geometry/tangents.cpp's float function, one lane at a time.
+template <class V, class V4>
+inline V tangent_to_world(const V& normal, const V4& tangent, const V& n_t, const mask_t<V>& active) {
+  V n = n_t;
+  for_each_lane(active, [&](int i) {
+    const vec4 t = lane(tangent, i);
+    set_lane(n, i, tangent_frame(lane(normal, i), vec3(t), t.w) * lane(n_t, i));
+  });
+  return n;
 }
 
 // +1, or −1 when the model matrix mirrors (see the frame above).
@@ -74,21 +90,28 @@ inline float mirror_sign(const mat4& model) { return glm::determinant(mat3(model
 // to kMaxPoints point lights and kMaxDirectionals directional lights; vertex() throws
 // glass::Error (with the counts) for more. Attenuation uses the world distance from the
 // interpolated world position, as shade() does (a tangent-space vector interpolated between
-// vertex frames does not keep the world length).
+// vertex frames does not keep the world length). fragment() is written once over the lane type
+// (pipeline/shader.hpp).
 struct TangentSpaceNormalMapShader {
   static constexpr std::size_t kMaxPoints = 4, kMaxDirectionals = 4;
-  struct Varyings {
-    vec2 uv;
-    vec3 world_position;
-    vec3 to_eye;  // tangent space, unnormalised: TBNᵀ(eye − p)
-    vec3 to_point0, to_point1, to_point2, to_point3;  // TBNᵀ(light.position − p)
-    vec3 to_sun0, to_sun1, to_sun2, to_sun3;          // TBNᵀ · normalize(−light.direction)
+  template <class F>
+  struct VaryingsOf {
+    Vec2<F> uv;
+    Vec3<F> world_position;
+    Vec3<F> to_eye;  // tangent space, unnormalised: TBNᵀ(eye − p)
+    Vec3<F> to_point0, to_point1, to_point2, to_point3;  // TBNᵀ(light.position − p)
+    Vec3<F> to_sun0, to_sun1, to_sun2, to_sun3;          // TBNᵀ · normalize(−light.direction)
   };
+  using Varyings = VaryingsOf<float>;
   // The light slots, by index (varyings cannot be arrays).
-  static constexpr vec3 Varyings::*kPointSlots[kMaxPoints] = {&Varyings::to_point0, &Varyings::to_point1,
-                                                              &Varyings::to_point2, &Varyings::to_point3};
-  static constexpr vec3 Varyings::*kSunSlots[kMaxDirectionals] = {&Varyings::to_sun0, &Varyings::to_sun1,
-                                                                  &Varyings::to_sun2, &Varyings::to_sun3};
+  template <class V>
+  static auto& point_slot(V& in, std::size_t i) {
+    return i == 0 ? in.to_point0 : i == 1 ? in.to_point1 : i == 2 ? in.to_point2 : in.to_point3;
+  }
+  template <class V>
+  static auto& sun_slot(V& in, std::size_t i) {
+    return i == 0 ? in.to_sun0 : i == 1 ? in.to_sun1 : i == 2 ? in.to_sun2 : in.to_sun3;
+  }
 
   mat4 model{1}, view_projection{1};
   mat3 normals{1};  // normal_matrix(model)
@@ -113,83 +136,51 @@ struct TangentSpaceNormalMapShader {
     out.world_position = p;
     out.to_eye = to_tangent * (eye - p);
     for (std::size_t i = 0; i < lights->points.size(); ++i)
-      out.*kPointSlots[i] = to_tangent * (lights->points[i].position - p);
+      point_slot(out, i) = to_tangent * (lights->points[i].position - p);
     for (std::size_t i = 0; i < lights->directionals.size(); ++i)
-      out.*kSunSlots[i] = to_tangent * safe_normalize(-lights->directionals[i].direction);
+      sun_slot(out, i) = to_tangent * safe_normalize(-lights->directionals[i].direction);
     return {view_projection * world, out};
   }
 
   // shade()'s sum, term for term, with every vector in tangent space.
-  std::optional<vec4> fragment(const Fragment<Varyings>& f) const {
-    const Varyings& in = f.varyings;
-    const vec2 duv_dx = f.dFdx().uv, duv_dy = f.dFdy().uv;
-    const vec3 n = detail::map_normal(normal_map, convention, in.uv, duv_dx, duv_dy);
-    const Material m = detail::textured(material, base_color, in.uv, duv_dx, duv_dy);
-    const vec3 v = safe_normalize(in.to_eye, n);
-    vec3 c = lights->ambient * m.diffuse;
+  template <class Frag>
+  FragmentColor<Frag> fragment(const Frag& f) const {
+    using F = typename Frag::Lane;
+    using V = Vec3<F>;
+    const auto& in = f.varyings;
+    const auto& active = f.active;
+    const Vec2<F> duv_dx = f.dFdx().uv, duv_dy = f.dFdy().uv;
+    const V n = detail::map_normal(normal_map, convention, in.uv, duv_dx, duv_dy, active);
+    const V diffuse = detail::textured_diffuse(material, base_color, in.uv, duv_dx, duv_dy, active);
+    const V v = safe_normalize(in.to_eye, n, active);
+    V c = lights->ambient * diffuse;
     for (std::size_t i = 0; i < lights->points.size(); ++i) {
       const PointLight& light = lights->points[i];
-      const float d = glm::length(light.position - in.world_position);
-      if (!(d > 0)) continue;  // a light at the surface point has no direction (as in shade())
-      c += light.color * attenuation(light, d) * reflected(m, n, safe_normalize(in.*kPointSlots[i], n), v);
-    }
-    for (std::size_t i = 0; i < lights->directionals.size(); ++i)
-      c += lights->directionals[i].color * reflected(m, n, safe_normalize(in.*kSunSlots[i], n), v);
-    return vec4(c, 1.0f);
-  }
-
-  // The same, 8 pixels at a time (pipeline/wide_fragment.hpp): each lane's decoded normal by the
-  // scalar decode_normal, the texture reads' level of detail and the lighting in lanes.
-  struct WideVaryings {
-    WVec2 uv;
-    WVec3 world_position;
-    WVec3 to_eye;
-    WVec3 to_point0, to_point1, to_point2, to_point3;
-    WVec3 to_sun0, to_sun1, to_sun2, to_sun3;
-  };
-  static constexpr WVec3 WideVaryings::*kWidePointSlots[kMaxPoints] = {
-      &WideVaryings::to_point0, &WideVaryings::to_point1, &WideVaryings::to_point2, &WideVaryings::to_point3};
-  static constexpr WVec3 WideVaryings::*kWideSunSlots[kMaxDirectionals] = {
-      &WideVaryings::to_sun0, &WideVaryings::to_sun1, &WideVaryings::to_sun2, &WideVaryings::to_sun3};
-
-  WideColor fragment(const WideFragment<Varyings, WideVaryings>& f) const {
-    const WideVaryings& in = f.varyings;
-    const WMask& active = f.active;
-    const WVec2 duv_dx = f.dFdx().uv, duv_dy = f.dFdy().uv;
-    WVec3 n(vec3(0, 0, 1));
-    if (normal_map.texture) {
-      const WVec4 map = texture_grad(normal_map, in.uv, duv_dx, duv_dy, active);
-      for (int i = 0; i < kWideLanes; ++i)
-        if (active[std::size_t(i)]) n.set_lane(i, decode_normal(map.lane(i), convention, vec3(0, 0, 1)));
-    }
-    WVec3 diffuse(material.diffuse);
-    if (base_color.texture) diffuse = material.diffuse * texture_grad(base_color, in.uv, duv_dx, duv_dy, active).xyz();
-    const WVec3 v = safe_normalize(in.to_eye, n, active);
-    WVec3 c = lights->ambient * diffuse;
-    for (std::size_t i = 0; i < lights->points.size(); ++i) {
-      const PointLight& light = lights->points[i];
-      const WFloat d = length(light.position - in.world_position);
-      const WMask lit = d > 0.0f;  // the scalar `continue` for a light at the surface point
-      const WVec3 l = safe_normalize(in.*kWidePointSlots[i], n, active && lit);
-      c = select(lit, c + light.color * attenuation(light, d) * reflected(material, diffuse, n, l, v, active, active && lit),
-                 c);
+      const F d = length(light.position - in.world_position);
+      const auto lit = active && d > 0.0f;  // a light at the surface point has no direction (as in shade())
+      if (none_of(lit)) continue;
+      const V l = safe_normalize(point_slot(in, i), n, lit);
+      c = select(lit, c + light.color * attenuation(light, d) * reflected(material, diffuse, n, l, v, lit, lit), c);
     }
     for (std::size_t i = 0; i < lights->directionals.size(); ++i)
       c += lights->directionals[i].color *
-           reflected(material, diffuse, n, safe_normalize(in.*kWideSunSlots[i], n, active), v, active, active);
-    return {WVec4(c, WFloat(1.0f))};
+           reflected(material, diffuse, n, safe_normalize(sun_slot(in, i), n, active), v, active, active);
+    return {Vec4<F>(c, F(1.0f))};
   }
 };
 
 // The alternative: the frame interpolated, the map normal taken to world space per fragment,
-// then shade() as PhongShader calls it. Any number of lights.
+// then shade() as PhongShader calls it. Any number of lights. fragment() is written once over the
+// lane type (pipeline/shader.hpp).
 struct WorldSpaceNormalMapShader {
-  struct Varyings {
-    vec2 uv;
-    vec3 world_position;
-    vec3 normal;   // normals · normal
-    vec4 tangent;  // xyz: mat3(model) · tangent.xyz, normalised; w: tangent.w · sign(det mat3(model))
+  template <class F>
+  struct VaryingsOf {
+    Vec2<F> uv;
+    Vec3<F> world_position;
+    Vec3<F> normal;   // normals · normal
+    Vec4<F> tangent;  // xyz: mat3(model) · tangent.xyz, normalised; w: tangent.w · sign(det mat3(model))
   };
+  using Varyings = VaryingsOf<float>;
   mat4 model{1}, view_projection{1};
   mat3 normals{1};  // normal_matrix(model)
   const Lights* lights = nullptr;
@@ -205,37 +196,16 @@ struct WorldSpaceNormalMapShader {
     return {view_projection * world,
             {in.uv, vec3(world), normals * in.normal, vec4(t, in.tangent.w * detail::mirror_sign(model))}};
   }
-  std::optional<vec4> fragment(const Fragment<Varyings>& f) const {
-    const Varyings& in = f.varyings;
-    const vec2 duv_dx = f.dFdx().uv, duv_dy = f.dFdy().uv;
-    const mat3 tbn = tangent_frame(in.normal, vec3(in.tangent), in.tangent.w);  // re-orthonormalised per fragment
-    const vec3 n = tbn * detail::map_normal(normal_map, convention, in.uv, duv_dx, duv_dy);
-    const Material m = detail::textured(material, base_color, in.uv, duv_dx, duv_dy);
-    return vec4(shade(*lights, m, in.world_position, n, eye), 1.0f);
-  }
-
-  // The same, 8 pixels at a time (pipeline/wide_fragment.hpp): each lane's frame and decoded
-  // normal by the scalar functions, the texture reads' level of detail and the lighting in lanes.
-  struct WideVaryings {
-    WVec2 uv;
-    WVec3 world_position;
-    WVec3 normal;
-    WVec4 tangent;
-  };
-  WideColor fragment(const WideFragment<Varyings, WideVaryings>& f) const {
-    const WideVaryings& in = f.varyings;
-    const WVec2 duv_dx = f.dFdx().uv, duv_dy = f.dFdy().uv;
-    const WVec4 map = normal_map.texture ? texture_grad(normal_map, in.uv, duv_dx, duv_dy, f.active) : WVec4(vec4(0));
-    WVec3 n = in.normal;
-    for (int i = 0; i < kWideLanes; ++i) {
-      if (!f.active[std::size_t(i)]) continue;
-      const vec4 t = in.tangent.lane(i);
-      const mat3 tbn = tangent_frame(in.normal.lane(i), vec3(t), t.w);
-      n.set_lane(i, tbn * (normal_map.texture ? decode_normal(map.lane(i), convention, vec3(0, 0, 1)) : vec3(0, 0, 1)));
-    }
-    WVec3 diffuse(material.diffuse);
-    if (base_color.texture) diffuse = material.diffuse * texture_grad(base_color, in.uv, duv_dx, duv_dy, f.active).xyz();
-    return {WVec4(shade(*lights, material, diffuse, in.world_position, n, eye, f.active), WFloat(1.0f))};
+  template <class Frag>
+  FragmentColor<Frag> fragment(const Frag& f) const {
+    using F = typename Frag::Lane;
+    const auto& in = f.varyings;
+    const Vec2<F> duv_dx = f.dFdx().uv, duv_dy = f.dFdy().uv;
+    // the frame re-orthonormalised per fragment
+    const Vec3<F> n = detail::tangent_to_world(
+        in.normal, in.tangent, detail::map_normal(normal_map, convention, in.uv, duv_dx, duv_dy, f.active), f.active);
+    const Vec3<F> diffuse = detail::textured_diffuse(material, base_color, in.uv, duv_dx, duv_dy, f.active);
+    return {Vec4<F>(shade(*lights, material, diffuse, in.world_position, n, eye, f.active), F(1.0f))};
   }
 };
 

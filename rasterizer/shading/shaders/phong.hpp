@@ -8,16 +8,19 @@
 #include "../../geometry/mesh.hpp"
 #include "../camera.hpp"
 #include "../reflectance.hpp"
-#include "../reflectance_wide.hpp"
 #include "../../pipeline/wide_fragment.hpp"
 
 namespace glass {
 
+// Written once over the lane type (pipeline/shader.hpp): F = float is one fragment, the code to
+// step through; F = WFloat is 8 of them, bit for bit the same colours.
 struct PhongShader {
-  struct Varyings {
-    vec3 world_position;
-    vec3 normal;
+  template <class F>
+  struct VaryingsOf {
+    Vec3<F> world_position;
+    Vec3<F> normal;
   };
+  using Varyings = VaryingsOf<float>;
   mat4 model{1}, view_projection{1};
   mat3 normals{1};  // normal_matrix(model)
   const Lights* lights = nullptr;
@@ -28,18 +31,11 @@ struct PhongShader {
     const vec4 world = model * vec4(in.position, 1.0f);
     return {view_projection * world, {vec3(world), normals * in.normal}};
   }
-  std::optional<vec4> fragment(const Fragment<Varyings>& f) const {
-    const vec3 n = safe_normalize(f.varyings.normal);
-    return vec4(shade(*lights, material, f.varyings.world_position, n, eye), 1.0f);
-  }
-  // The same, 8 pixels at a time (pipeline/wide_fragment.hpp): bit for bit the scalar colour.
-  struct WideVaryings {
-    WVec3 world_position;
-    WVec3 normal;
-  };
-  WideColor fragment(const WideFragment<Varyings, WideVaryings>& f) const {
-    const WVec3 n = safe_normalize(f.varyings.normal, f.active);
-    return {WVec4(shade(*lights, material, f.varyings.world_position, n, eye, f.active), WFloat(1.0f))};
+  template <class Frag>
+  FragmentColor<Frag> fragment(const Frag& f) const {
+    using F = typename Frag::Lane;
+    const Vec3<F> n = safe_normalize(f.varyings.normal, Vec3<F>(vec3(0, 0, 1)), f.active);
+    return {Vec4<F>(shade(*lights, material, f.varyings.world_position, n, eye, f.active), F(1.0f))};
   }
 };
 
