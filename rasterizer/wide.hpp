@@ -253,6 +253,11 @@ inline vec3 xyz(const vec4& v) { return vec3(v); }
 inline WVec3 xyz(const WVec4& v) { return v.xyz(); }
 inline WVec3 normalize(const WVec3& v) { return v * (1.0f / sqrt(dot(v, v))); }
 
+// glm::cross(x, y), component for component as GLM computes it.
+inline WVec3 cross(const WVec3& x, const WVec3& y) {
+  return {x.y * y.z - y.y * x.z, x.z * y.x - y.z * x.x, x.x * y.y - y.x * x.y};
+}
+
 // Lane i of a value (a float or glm vector is its own only lane), and setting it.
 inline float lane(float x, int) { return x; }
 inline bool lane(bool m, int) { return m; }

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs what a fresh Debian 12 machine is missing, then configures and builds Glass
-# (Release) into build/release. Sourced by showcase.sh and test.sh; safe to run again.
+# (Release) into build/release. Called by showcase.sh and test.sh; safe to run again.
+#   bash scripts/setup.sh                  # everything: the library, tools, examples, tests, benchmarks
+#   bash scripts/setup.sh TARGET...        # only those targets (showcase.sh builds what it draws)
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
@@ -26,4 +28,8 @@ fi
 # CI treats warnings as errors; so may you: GLASS_WERROR=ON bash scripts/test.sh
 if [ "${CI:-}" = "true" ]; then export GLASS_WERROR=ON; fi
 cmake --preset release >/dev/null
-cmake --build --preset release
+if (($#)); then
+  cmake --build --preset release --target "$@"
+else
+  cmake --build --preset release
+fi

@@ -2,8 +2,9 @@
 # Quick start, command 1: set up, build, and render the default showcase into out/.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
-bash scripts/setup.sh
-cmake --build --preset release --target showcase
+# Only what it draws: the library, the examples (the showcase target runs each) and the glass
+# command, not the tests or benchmarks (docs/instructors.md has each step's time).
+bash scripts/setup.sh glass_cli showcase
 # The glass command's built-in showcase (every shading model in one scene), and the example scene files.
 build/release/tools/glass render -o out/showcase.png
 for scene in examples/scenes/*.json; do

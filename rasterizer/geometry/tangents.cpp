@@ -145,12 +145,8 @@ TangentReport generate_tangents(Mesh& mesh) {
 }
 
 mat3 tangent_frame(vec3 n, vec3 t, float w) {
-  const vec3 normal = unit_normal(n);
-  const vec3 along = t - normal * glm::dot(normal, t);
-  const float len = glm::length(along);
-  const bool usable = std::isfinite(len) && len > kTangentEpsilon * glm::length(t);
-  const vec3 tangent = usable ? along / len : orthonormal_tangent_from_normal(normal);
-  return mat3(tangent, glm::cross(normal, tangent) * (w < 0 ? -1.0f : 1.0f), normal);
+  const Frame<vec3> f = tangent_frame_of(n, t, w);
+  return mat3(f.t, f.b, f.n);
 }
 
 TangentReport generate_tangents(Mesh& mesh, TangentMethod method) {

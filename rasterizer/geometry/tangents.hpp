@@ -37,6 +37,8 @@
 #include <cstddef>
 #include <optional>
 
+#include "../normalize.hpp"
+#include "../wide.hpp"
 #include "mesh.hpp"
 
 namespace glass {
@@ -88,6 +90,33 @@ vec3 bitangent(vec3 n, vec4 tangent);
 // The normal-mapping shaders call it per vertex or per fragment; the baker (bake.hpp) uses the
 // same frame, so a baked map reads back as it was baked.
 mat3 tangent_frame(vec3 n, vec3 t, float w);
+
+// The same frame as three columns, written once over the lane type (wide.hpp): V is a glm::vec3
+// (tangent_frame above is this at V = vec3) or a WVec3, 8 interpolated frames at once, the same
+// bits per lane. frame * v is TBN · v as GLM's mat3 * vec3 computes it. Where T has no usable
+// part orthogonal to N (rare), that lane takes orthonormal_tangent_from_normal.
+template <class V>
+struct Frame {
+  V t, b, n;
+  V operator*(V v) const { return t * v.x + b * v.y + n * v.z; }
+};
+template <class V>
+inline Frame<V> tangent_frame_of(V n, V t, lane_t<V> w, mask_t<V> active = mask_t<V>(true)) {
+  using F = lane_t<V>;
+  const V normal = safe_normalize(n, V(vec3(0, 0, 1)), active);  // unit_normal(n)
+  const V along = t - normal * dot(normal, t);
+  const F len = length(along);
+  const auto usable = isfinite(len) && len > kTangentEpsilon * length(t);
+  const F handedness = select(w < 0.0f, F(-1.0f), F(1.0f));
+  const auto rare = active && !usable;
+  if (none_of(rare)) [[likely]] {
+    const V tangent = along / len;
+    return {tangent, cross(normal, tangent) * handedness, normal};
+  }
+  V tangent = along / len;
+  for_each_lane(rare, [&](int i) { set_lane(tangent, i, orthonormal_tangent_from_normal(lane(normal, i))); });
+  return {tangent, cross(normal, tangent) * handedness, normal};
+}
 
 struct TangentReport {
   std::size_t degenerate_triangles = 0;  // triangles that contributed nothing

@@ -15,6 +15,7 @@
 #include <array>
 #include <cmath>
 
+#include "../wide.hpp"
 #include "inline.hpp"
 #include "options.hpp"
 #include "rasterize_halfspace.hpp"
@@ -22,66 +23,81 @@
 
 namespace glass {
 
+// Everything from the barycentrics on is written once over the lane type (wide.hpp): λ and μ
+// are a vec3 for one pixel (process_fragment, the code to step through) or a WVec3 for a block
+// of 8 (process_block, wide_fragment.hpp), and each lane computes the bits its pixel would.
+
 template <int N>
 GLASS_INLINE_FRAGMENT inline vec3 screen_barycentrics(const Triangle<N>& t, const EdgeValues& e) {
   return vec3(float(e[0]), float(e[1]), float(e[2])) * t.inv_area2;
 }
 
-template <int N>
-GLASS_INLINE_FRAGMENT inline float interpolate_depth(const Triangle<N>& t, const vec3& lambda) {
-  return std::clamp(t.z[0] + lambda[1] * t.z_deltas[0] + lambda[2] * t.z_deltas[1], 0.0f, 1.0f);
+template <int N, class V>
+GLASS_INLINE_FRAGMENT inline lane_t<V> interpolate_depth(const Triangle<N>& t, const V& lambda) {
+  using F = lane_t<V>;
+  return clamp(t.z[0] + lambda.y * t.z_deltas[0] + lambda.z * t.z_deltas[1], F(0.0f), F(1.0f));
 }
 
-// The weights the varyings are blended with (unused for flat interpolation).
+// Σ λ_i q_i, the perspective divide's denominator.
+template <int N, class V>
+GLASS_INLINE_FRAGMENT inline lane_t<V> perspective_denominator(const Triangle<N>& t, const V& lambda) {
+  return lambda.x * t.q[0] + lambda.y * t.q[1] + lambda.z * t.q[2];
+}
+
+namespace detail {
+// varying_weights where 1/Σ λ q is not finite: Σ λ q below 1/FLT_MAX (w up to 3.4e38 makes
+// q = 1/w a denormal), so 1/Σ is infinite and r·∞ gives NaN for a zero r_i. In double the same
+// quotient is finite, in [0, 1] (some λ_i >= 1/3 inside the triangle, every q_i > 0), so μ stays
+// a weight (fuzz/: rasterizer).
 template <int N>
-GLASS_INLINE_FRAGMENT inline vec3 varying_weights(const Triangle<N>& t, const vec3& lambda, Interpolation mode) {
-  if (mode != Interpolation::perspective) return lambda;
-  const vec3 r(lambda[0] * t.q[0], lambda[1] * t.q[1], lambda[2] * t.q[2]);
-  const float inv = 1.0f / (r[0] + r[1] + r[2]);
-  if (std::isfinite(inv)) return r * inv;
-  // Σ λ q below 1/FLT_MAX (w up to 3.4e38 makes q = 1/w a denormal): 1/Σ is infinite and
-  // r·∞ gives NaN for a zero r_i. In double the same quotient is finite, in [0, 1] (some
-  // λ_i >= 1/3 inside the triangle, every q_i > 0), so μ stays a weight (fuzz/: rasterizer).
+vec3 varying_weights_in_double(const Triangle<N>& t, const vec3& lambda) {
   const glm::dvec3 rd(double(lambda[0]) * t.q[0], double(lambda[1]) * t.q[1], double(lambda[2]) * t.q[2]);
   return vec3(rd / (rd[0] + rd[1] + rd[2]));
+}
+}  // namespace detail
+
+// The weights the varyings are blended with (unused for flat interpolation): λ itself, or the
+// perspective-corrected μ_i = λ_i q_i / Σ λ_j q_j. `active`: the lanes whose rare case is taken.
+template <int N, class V>
+GLASS_INLINE_FRAGMENT inline V varying_weights(const Triangle<N>& t, const V& lambda, Interpolation mode,
+                                               const mask_t<V>& active = mask_t<V>(true)) {
+  if (mode != Interpolation::perspective) return lambda;
+  const V r(lambda.x * t.q[0], lambda.y * t.q[1], lambda.z * t.q[2]);
+  const lane_t<V> inv = 1.0f / (r.x + r.y + r.z);
+  const auto rare = active && !isfinite(inv);
+  if (none_of(rare)) [[likely]]
+    return r * inv;
+  V mu = r * inv;
+  for_each_lane(rare, [&](int i) { set_lane(mu, i, detail::varying_weights_in_double(t, lane(lambda, i))); });
+  return mu;
+}
+
+// a_0 + μ_1 (a_1 − a_0) + μ_2 (a_2 − a_0) for each of the N floats, into out[0, N).
+template <int N, class V, class Out>
+GLASS_INLINE_FRAGMENT inline void interpolate_varyings_into(const Triangle<N>& t, const V& mu, Out& out) {
+  for (int k = 0; k < N; ++k)
+    out[std::size_t(k)] = t.varyings[0][std::size_t(k)] + mu.y * t.varying_deltas[0][std::size_t(k)] +
+                          mu.z * t.varying_deltas[1][std::size_t(k)];
 }
 
 template <int N>
 GLASS_INLINE_FRAGMENT inline Floats<N> interpolate_varyings(const Triangle<N>& t, const vec3& mu, Interpolation mode) {
   if (mode == Interpolation::flat) return t.provoking;
   Floats<N> out;
-  for (int k = 0; k < N; ++k) out[k] = t.varyings[0][k] + mu[1] * t.varying_deltas[0][k] + mu[2] * t.varying_deltas[1][k];
+  interpolate_varyings_into(t, mu, out);
   return out;
 }
 
-// The exact derivative of each interpolated varying along window x (axis 0) or y
-// (axis 1, downwards: the next row), per pixel. With g_i = dλ_i/dx (constant over the
-// triangle) and D = Σ λ_j q_j, the quotient rule gives
-//   dμ_i/dx = q_i g_i / D − μ_i (Σ g_j q_j) / D.
+namespace detail {
+// varying_derivatives in double, for one pixel whose float result overflowed: with 1/w spanning
+// 1e20 (w clipped at kMinW) to 1e-35 in one triangle, q_i g_i / D reaches 1e65, and ∞ − ∞ is NaN.
+// The same formulas in double keep every intermediate finite, so the result is the correctly
+// rounded derivative: ±∞ only where the true value is beyond float's range, never NaN (fuzz/: the
+// rasterizer target).
 template <int N>
-Floats<N> varying_derivatives(const Triangle<N>& t, const vec3& lambda, const vec3& mu, Interpolation mode, int axis) {
+Floats<N> varying_derivatives_in_double(const Triangle<N>& t, const vec3& lambda, const vec3& mu, Interpolation mode,
+                                        int axis) {
   Floats<N> out{};
-  if (mode == Interpolation::flat) return out;
-  vec3 g;
-  for (int i = 0; i < 3; ++i)
-    g[i] = float(double(axis == 0 ? t.edges[i].a : t.edges[i].b) * double(kSubpixelScale) / double(t.area2));
-  vec3 dmu = g;
-  if (mode == Interpolation::perspective) {
-    const float d = lambda[0] * t.q[0] + lambda[1] * t.q[1] + lambda[2] * t.q[2];
-    const float dd = g[0] * t.q[0] + g[1] * t.q[1] + g[2] * t.q[2];
-    for (int i = 0; i < 3; ++i) dmu[i] = (t.q[i] * g[i] - mu[i] * dd) / d;
-  }
-  // Σ dμ_i = 0, so d/dx (a_0 + μ_1 Δ_1 + μ_2 Δ_2) = dμ_1 Δ_1 + dμ_2 Δ_2.
-  bool finite = true;
-  for (int k = 0; k < N; ++k) {
-    out[k] = dmu[1] * t.varying_deltas[0][k] + dmu[2] * t.varying_deltas[1][k];
-    finite = finite && std::isfinite(out[k]);
-  }
-  if (finite) return out;
-  // Float overflowed on the way: with 1/w spanning 1e20 (w clipped at kMinW) to 1e-35 in one
-  // triangle, q_i g_i / D reaches 1e65, and ∞ − ∞ is NaN. The same formulas in double keep
-  // every intermediate finite, so the result is the correctly rounded derivative: ±∞ only
-  // where the true value is beyond float's range, never NaN (fuzz/: the rasterizer target).
   double dmu_wide[3], g_wide[3];
   for (int i = 0; i < 3; ++i)
     g_wide[i] = double(axis == 0 ? t.edges[i].a : t.edges[i].b) * double(kSubpixelScale) / double(t.area2);
@@ -93,6 +109,47 @@ Floats<N> varying_derivatives(const Triangle<N>& t, const vec3& lambda, const ve
   }
   for (int k = 0; k < N; ++k)
     out[k] = float(dmu_wide[1] * t.varying_deltas[0][k] + dmu_wide[2] * t.varying_deltas[1][k]);
+  return out;
+}
+}  // namespace detail
+
+// The exact derivative of each interpolated varying along window x (axis 0) or y
+// (axis 1, downwards: the next row), per pixel, into out[0, N). With g_i = dλ_i/dx (constant
+// over the triangle) and D = Σ λ_j q_j, the quotient rule gives
+//   dμ_i/dx = q_i g_i / D − μ_i (Σ g_j q_j) / D.
+// A lane of `lanes` whose float result is not finite takes the double formulas.
+template <int N, class V, class Out>
+void varying_derivatives_into(const Triangle<N>& t, const V& lambda, const V& mu, Interpolation mode, int axis,
+                              Out& out, const mask_t<V>& lanes = mask_t<V>(true)) {
+  using F = lane_t<V>;
+  for (int k = 0; k < N; ++k) out[std::size_t(k)] = F(0.0f);
+  if (mode == Interpolation::flat) return;
+  float g[3];
+  for (int i = 0; i < 3; ++i)
+    g[i] = float(double(axis == 0 ? t.edges[i].a : t.edges[i].b) * double(kSubpixelScale) / double(t.area2));
+  F dmu1(g[1]), dmu2(g[2]);
+  if (mode == Interpolation::perspective) {
+    const F d = perspective_denominator(t, lambda);
+    const float dd = g[0] * t.q[0] + g[1] * t.q[1] + g[2] * t.q[2];
+    dmu1 = (t.q[1] * g[1] - mu.y * dd) / d;
+    dmu2 = (t.q[2] * g[2] - mu.z * dd) / d;
+  }
+  // Σ dμ_i = 0, so d/dx (a_0 + μ_1 Δ_1 + μ_2 Δ_2) = dμ_1 Δ_1 + dμ_2 Δ_2.
+  mask_t<V> finite(true);
+  for (int k = 0; k < N; ++k) {
+    out[std::size_t(k)] = dmu1 * t.varying_deltas[0][std::size_t(k)] + dmu2 * t.varying_deltas[1][std::size_t(k)];
+    finite = finite && isfinite(out[std::size_t(k)]);
+  }
+  for_each_lane(lanes && !finite, [&](int i) {
+    const Floats<N> d = detail::varying_derivatives_in_double(t, lane(lambda, i), lane(mu, i), mode, axis);
+    for (int k = 0; k < N; ++k) set_lane(out[std::size_t(k)], i, d[std::size_t(k)]);
+  });
+}
+
+template <int N>
+Floats<N> varying_derivatives(const Triangle<N>& t, const vec3& lambda, const vec3& mu, Interpolation mode, int axis) {
+  Floats<N> out;
+  varying_derivatives_into(t, lambda, mu, mode, axis, out);
   return out;
 }
 

@@ -2,7 +2,7 @@
 // and shaded in 8 SIMD lanes at once, with exactly the bits of the scalar path
 // (process_fragment in draw.hpp), which stays the specification.
 //
-// The contract, with a complete small example, is in shader.hpp ("A wide fragment()").
+// The contract, with a complete small example, is in shader.hpp (a fragment() written once over the lane type).
 //
 // The wide fragment() must compute, in every lane f.active holds, what the scalar one
 // computes for that pixel: the same operations in the same order (wide.hpp's vocabulary
@@ -78,7 +78,7 @@ struct WideFragment {
   using WideFloats = std::array<WFloat, std::size_t(N) + 1>;  // (+1: never zero-length)
   const Triangle<N>* triangle_ = nullptr;
   Interpolation mode_ = Interpolation::perspective;
-  WFloat lambda_[3], mu_[3];
+  WVec3 lambda_, mu_;  // screen and perspective-corrected barycentrics, as Fragment's
   WideFloats floats_;
   // Every lane's varyings are what varyings_at() computes for its pixel (Σ λ q > 0 and a finite
   // 1/Σ λ q in each lane, or not perspective): the quad differences are then lane differences.
@@ -138,37 +138,12 @@ WV WideFragment<V, WV>::make(const WideFloats& f) const {
   return detail::wide_from_floats<WV, N>(f, std::make_index_sequence<detail::count_members<WV>()>{});
 }
 
-// varying_derivatives() per lane: the same g, D, Σ g q and quotient; a lane whose result is
-// not finite takes the scalar function (its double path).
+// varying_derivatives(), the same template (interpolate.hpp) at 8 lanes.
 template <class V, class WV>
 WV WideFragment<V, WV>::derivative(int axis, const WMask& lanes) const {
-  const Triangle<N>& t = *triangle_;
-  counters().varying_floats_interpolated += std::uint64_t(stdx::popcount(lanes)) * N;
+  counters().varying_floats_interpolated += std::uint64_t(count_lanes(lanes)) * N;
   WideFloats out{};
-  if (mode_ == Interpolation::flat) return make(out);
-  float g[3];
-  for (int i = 0; i < 3; ++i)
-    g[i] = float(double(axis == 0 ? t.edges[i].a : t.edges[i].b) * double(kSubpixelScale) / double(t.area2));
-  WFloat dmu1(g[1]), dmu2(g[2]);
-  if (mode_ == Interpolation::perspective) {
-    const WFloat d = lambda_[0] * t.q[0] + lambda_[1] * t.q[1] + lambda_[2] * t.q[2];
-    const float dd = g[0] * t.q[0] + g[1] * t.q[1] + g[2] * t.q[2];
-    dmu1 = (t.q[1] * g[1] - mu_[1] * dd) / d;
-    dmu2 = (t.q[2] * g[2] - mu_[2] * dd) / d;
-  }
-  WMask finite(true);
-  for (int k = 0; k < N; ++k) {
-    out[std::size_t(k)] = dmu1 * t.varying_deltas[0][std::size_t(k)] + dmu2 * t.varying_deltas[1][std::size_t(k)];
-    finite = finite && isfinite(out[std::size_t(k)]);
-  }
-  const WMask odd = lanes && !finite;
-  if (any_of(odd)) [[unlikely]]
-    for (int lane = 0; lane < kWideLanes; ++lane)
-      if (odd[std::size_t(lane)]) {
-        const vec3 l(lambda_[0][lane], lambda_[1][lane], lambda_[2][lane]), m(mu_[0][lane], mu_[1][lane], mu_[2][lane]);
-        const Floats<N> d = varying_derivatives(t, l, m, mode_, axis);
-        for (int k = 0; k < N; ++k) out[std::size_t(k)][std::size_t(lane)] = d[std::size_t(k)];
-      }
+  varying_derivatives_into(*triangle_, lambda_, mu_, mode_, axis, out, lanes);
   return make(out);
 }
 
@@ -282,9 +257,8 @@ GLASS_FLATTEN_BLOCK inline void process_block(RenderTarget& target, const Shader
   using WV = wide_varyings_of<Shader>;
   constexpr int N = varying_count<V>;
   stats.fragments_generated += std::uint64_t(std::popcount(b.covered));
-  const WFloat l0 = edge_lanes(b, 0) * t.inv_area2, l1 = edge_lanes(b, 1) * t.inv_area2,
-               l2 = edge_lanes(b, 2) * t.inv_area2;
-  const WFloat depth = clamp(t.z[0] + l1 * t.z_deltas[0] + l2 * t.z_deltas[1], WFloat(0.0f), WFloat(1.0f));
+  const WVec3 lambda(edge_lanes(b, 0) * t.inv_area2, edge_lanes(b, 1) * t.inv_area2, edge_lanes(b, 2) * t.inv_area2);
+  const WFloat depth = interpolate_depth(t, lambda);
   std::uint32_t passed = b.covered;
   if (depth_test) {
     // Read lane by lane, not through an array: a 32-byte load of eight 4-byte stores waits
@@ -300,36 +274,20 @@ GLASS_FLATTEN_BLOCK inline void process_block(RenderTarget& target, const Shader
   stats.fragments_depth_passed += std::uint64_t(count);
   stats.fragments_shaded += std::uint64_t(count);
 
-  // varying_weights and interpolate_varyings, lane for lane
+  // varying_weights and interpolate_varyings, the same templates as process_fragment's at 8 lanes
   WideFragment<V, WV> f;
-  f.lambda_[0] = l0, f.lambda_[1] = l1, f.lambda_[2] = l2;
+  f.lambda_ = lambda;
   f.mode_ = options.interpolation;
   auto& floats = f.floats_;
   if (options.interpolation == Interpolation::flat) {
     for (int k = 0; k < N; ++k) floats[std::size_t(k)] = WFloat(t.provoking[std::size_t(k)]);
   } else {
-    WFloat m0 = l0, m1 = l1, m2 = l2;  // noperspective: μ = λ
     if (options.interpolation == Interpolation::perspective) {
-      const WFloat r0 = l0 * t.q[0], r1 = l1 * t.q[1], r2 = l2 * t.q[2];
-      const WFloat sum = r0 + r1 + r2;
-      const WFloat inv = 1.0f / sum;
-      m0 = r0 * inv, m1 = r1 * inv, m2 = r2 * inv;
-      const WMask finite = isfinite(inv);
-      f.regular_ = all_of(finite && sum > 0.0f);
-      const std::uint32_t odd = passed & ~bits_of(finite);
-      if (odd) [[unlikely]] {  // varying_weights' double path, lane by lane
-        for (int lane = 0; lane < kBlockLanes; ++lane)
-          if ((odd >> lane) & 1u) {
-            const vec3 mu = varying_weights(t, vec3(l0[std::size_t(lane)], l1[std::size_t(lane)], l2[std::size_t(lane)]),
-                                            Interpolation::perspective);
-            m0[std::size_t(lane)] = mu[0], m1[std::size_t(lane)] = mu[1], m2[std::size_t(lane)] = mu[2];
-          }
-      }
+      const WFloat sum = perspective_denominator(t, lambda);
+      f.regular_ = all_of(isfinite(1.0f / sum) && sum > 0.0f);
     }
-    f.mu_[0] = m0, f.mu_[1] = m1, f.mu_[2] = m2;
-    for (int k = 0; k < N; ++k)
-      floats[std::size_t(k)] = t.varyings[0][std::size_t(k)] + m1 * t.varying_deltas[0][std::size_t(k)] +
-                               m2 * t.varying_deltas[1][std::size_t(k)];
+    f.mu_ = varying_weights(t, lambda, options.interpolation, lanes_of(passed));
+    interpolate_varyings_into(t, f.mu_, floats);
   }
   f.block = {b.x0, b.y0};
   f.active = lanes_of(passed);

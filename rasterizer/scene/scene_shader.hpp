@@ -153,12 +153,12 @@ struct SceneShader {
   // (for_each_light, which shade() lights through too). `diffuse` is m.diffuse, or a textured
   // material's diffuse × texel. `tbn`, for a traced fragment: the frame, to trace in tangent space too.
   template <class V>
-  V light(const V& diffuse, const V& p, const V& n, const mask_t<V>& active, const mat3* tbn = nullptr) const {
+  V light(V diffuse, V p, V n, mask_t<V> active, const mat3* tbn = nullptr) const {
     const V v = safe_normalize(eye - p, n, active);
     V c = lights->ambient * diffuse;
     if (tracing()) [[unlikely]]
       trace_vector("v (to the eye)", v, tbn);
-    for_each_light(*lights, p, active, [&](const V& l, const V& radiance, const mask_t<V>& reached) {
+    for_each_light(*lights, p, active, [&](V l, V radiance, mask_t<V> reached) {
       if (tracing()) [[unlikely]]
         trace_light(n, l, v, radiance, tbn);
       c = select(reached, c + radiance * term(diffuse, n, l, v, reached), c);
@@ -168,7 +168,7 @@ struct SceneShader {
   }
   // reflected() (reflectance.hpp), with the specular lobe only in variants that have one.
   template <class V>
-  V term(const V& diffuse, const V& n, const V& l, const V& v, const mask_t<V>& lanes) const {
+  V term(V diffuse, V n, V l, V v, mask_t<V> lanes) const {
     if constexpr (Has.specular) {
       return reflected(material, diffuse, n, l, v, lanes, lanes);
     } else {
@@ -179,13 +179,13 @@ struct SceneShader {
 
   // For a traced fragment only: a vector in world space, and in tangent space when there is a frame.
   template <class V>
-  static void trace_vector(const char* name, const V& w, const mat3* tbn) {
+  static void trace_vector(const char* name, V w, const mat3* tbn) {
     trace(name, w);
     if (tbn) trace((std::string(name) + " in tangent space").c_str(), glm::transpose(*tbn) * w);
   }
   // One light's inputs and terms, recomputed for the trace (the lit colour is computed as untraced).
   template <class V>
-  void trace_light(const V& n, const V& l, const V& v, const V& radiance, const mat3* tbn) const {
+  void trace_light(V n, V l, V v, V radiance, const mat3* tbn) const {
     trace_vector("l (to the light)", l, tbn);
     trace("radiance", radiance);
     trace("diffuse term n.l", lambert(n, l));

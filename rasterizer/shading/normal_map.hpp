@@ -39,7 +39,7 @@ namespace detail {
 // Scales by the largest component first, so huge finite vectors do not overflow the length.
 // Written once over the lane type (wide.hpp): V is a glm::vec3 or a WVec3.
 template <class V>
-inline V normalize_or(const V& v, const V& fallback, float min_length) {
+inline V normalize_or(V v, V fallback, float min_length) {
   using F = lane_t<V>;
   const auto finite = isfinite(v.x) && isfinite(v.y) && isfinite(v.z);  // std::max drops NaN
   const F m = max(max(abs(v.x), abs(v.y)), abs(v.z));
@@ -56,7 +56,7 @@ inline V normalize_or(const V& v, const V& fallback, float min_length) {
 // `fallback` (as given: pass the geometric normal in tangent space, (0, 0, 1)). One texel (a
 // glm::vec4) or 8 lanes of them (a WVec4).
 template <class V4>
-inline Vec3<lane_t<V4>> decode_normal(const V4& texel, NormalMapConvention convention = NormalMapConvention::opengl,
+inline Vec3<lane_t<V4>> decode_normal(V4 texel, NormalMapConvention convention = NormalMapConvention::opengl,
                                       const Vec3<lane_t<V4>>& fallback = Vec3<lane_t<V4>>(vec3(0, 0, 1))) {
   using V = Vec3<lane_t<V4>>;
   V n = xyz(texel) * 2.0f - V(vec3(1.0f));

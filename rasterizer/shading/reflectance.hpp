@@ -9,52 +9,29 @@
 
 #include "../glass_math.hpp"
 #include "../math.hpp"
+#include "../normalize.hpp"
 #include "../wide.hpp"
 #include "../pipeline/counters.hpp"
 #include "lights.hpp"
 
 namespace glass {
 
-namespace detail {
-// safe_normalize's rare case, one lane: v is zero, denormal, huge or not finite.
-inline vec3 safe_normalize_rare(vec3 v, vec3 fallback) {
-  if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) return fallback;
-  const float m = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
-  if (!(m >= 1e-30f)) return fallback;
-  const vec3 s = v / m;  // largest component ±1: |s| in [1, √3]
-  return s / glm::length(s);
-}
-}  // namespace detail
-
 // Every function below is written once over the lane type (wide.hpp, "One body, two lane
 // types"): V is glm::vec3 (one fragment, the code to step through) or WVec3 (8 lanes, the
 // same bits per lane; tests/reflectance_test.cpp compares them on every kind of input). A
 // mask `active` names the lanes whose results are used; a float caller leaves it at true.
-
-// normalize(v), or `fallback` when v has no direction: zero, denormal (every component under
-// 1e-30), or not finite. |v|² under- or overflows float when |v| is outside about [1e-19, 1e19];
-// there v is first scaled by its largest component (as normal_map.hpp's normalize_or does), so
-// a tiny or huge finite vector still gives its direction at unit length. In between it is
-// v / |v|, the plain formula.
-template <class V>
-inline V safe_normalize(const V& v, const V& fallback = V(vec3(0, 0, 1)), const mask_t<V>& active = mask_t<V>(true)) {
-  const auto len = length(v);
-  const auto ok = len >= 1e-18f && len <= 1e18f;  // |v|² a normal float (false for NaN)
-  V r = v / len;
-  for_each_lane(active && !ok, [&](int i) { set_lane(r, i, detail::safe_normalize_rare(lane(v, i), lane(fallback, i))); });
-  return r;
-}
+// safe_normalize, which every shader calls, is in normalize.hpp.
 
 // Lambert: max(n·l, 0).
 template <class V>
-inline lane_t<V> lambert(const V& n, const V& l) {
+inline lane_t<V> lambert(V n, V l) {
   return max(dot(n, l), lane_t<V>(0.0f));
 }
 
 // Phong (1975): (r·v)^s with r = reflect(−l, n) = 2(n·l)n − l; zero on the dark side
 // (n·l <= 0). pow(0, 0) is taken as 1, so s = 0 is a constant lobe on the lit side.
 template <class V>
-inline lane_t<V> phong_specular(const V& n, const V& l, const V& v, float s) {
+inline lane_t<V> phong_specular(V n, V l, V v, float s) {
   using F = lane_t<V>;
   const F nl = dot(n, l);
   const auto lit = !(nl <= 0.0f);
@@ -66,8 +43,7 @@ inline lane_t<V> phong_specular(const V& n, const V& l, const V& v, float s) {
 
 // Blinn-Phong (Blinn 1977): (n·h)^s with h = normalize(l + v); zero on the dark side.
 template <class V>
-inline lane_t<V> blinn_phong_specular(const V& n, const V& l, const V& v, float s,
-                                      const mask_t<V>& active = mask_t<V>(true)) {
+inline lane_t<V> blinn_phong_specular(V n, V l, V v, float s, mask_t<V> active = mask_t<V>(true)) {
   using F = lane_t<V>;
   const auto lit = !(dot(n, l) <= 0.0f);
   if (none_of(lit)) return F(0.0f);
@@ -89,7 +65,7 @@ struct Material {
 // the light, d → 0 with c = 0, would otherwise be lit infinitely: settings.hpp); 1 without attenuation.
 inline constexpr float kMaxAttenuation = 1e12f;
 template <LaneType F>
-inline F attenuation(const PointLight& light, const F& d) {
+inline F attenuation(const PointLight& light, F d) {
   const F k = light.constant + light.linear * d + light.quadratic * d * d;
   return select(k > 0.0f, min(1.0f / k, F(kMaxAttenuation)), F(1.0f));
 }
@@ -100,8 +76,8 @@ inline float attenuation(const PointLight& light, float d) { return attenuation<
 // `diffuse` is m.diffuse, or a textured material's diffuse × texel. Counted as one lighting
 // evaluation per lane in `counted` (counters.hpp).
 template <class V>
-inline V reflected(const Material& m, const V& diffuse, const V& n, const V& l, const V& v,
-                   const mask_t<V>& active = mask_t<V>(true), const mask_t<V>& counted = mask_t<V>(true)) {
+inline V reflected(const Material& m, V diffuse, V n, V l, V v, mask_t<V> active = mask_t<V>(true),
+                   mask_t<V> counted = mask_t<V>(true)) {
   using F = lane_t<V>;
   counters().lighting_evaluations += std::uint64_t(count_lanes(counted));
   F spec(0.0f);
@@ -118,7 +94,7 @@ inline vec3 reflected(const Material& m, vec3 n, vec3 l, vec3 v) { return reflec
 // pbr_shade() and the scene shaders all light through it, so they sum the same terms in the same
 // order; a scene without lights of a kind runs an empty loop (what it does not use costs nothing).
 template <class V, class Fn>
-inline void for_each_light(const Lights& lights, const V& p, const mask_t<V>& active, Fn&& fn) {
+inline void for_each_light(const Lights& lights, V p, mask_t<V> active, Fn&& fn) {
   for (const PointLight& light : lights.points) {
     const V to_light = light.position - p;
     const auto d = length(to_light);
@@ -133,18 +109,16 @@ inline void for_each_light(const Lights& lights, const V& p, const mask_t<V>& ac
 // The colour reflected at a surface point p with normal n seen from `eye`:
 // ambient·diffuse + Σ lights reflected(m, n, l, v)·colour·attenuation.
 template <class V>
-inline V shade(const Lights& lights, const Material& m, const V& diffuse, const V& p, const V& n, const vec3& eye,
-               const mask_t<V>& active = mask_t<V>(true)) {
+inline V shade(const Lights& lights, const Material& m, V diffuse, V p, V n, vec3 eye, mask_t<V> active = mask_t<V>(true)) {
   const V v = safe_normalize(eye - p, n, active);
   V c = lights.ambient * diffuse;
-  for_each_light(lights, p, active, [&](const V& l, const V& radiance, const mask_t<V>& lit) {
+  for_each_light(lights, p, active, [&](V l, V radiance, mask_t<V> lit) {
     c = select(lit, c + radiance * reflected(m, diffuse, n, l, v, lit, lit), c);
   });
   return c;
 }
 template <class V>
-inline V shade(const Lights& lights, const Material& m, const V& p, const V& n, const vec3& eye,
-               const mask_t<V>& active = mask_t<V>(true)) {
+inline V shade(const Lights& lights, const Material& m, V p, V n, vec3 eye, mask_t<V> active = mask_t<V>(true)) {
   return shade(lights, m, V(m.diffuse), p, n, eye, active);
 }
 

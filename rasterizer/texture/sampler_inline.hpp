@@ -54,7 +54,7 @@ inline F reduce(const F& u, Wrap wrap) {
 
 // |d| in level-0 texels, in double (no overflow for any float d); NaN gives +infinity.
 template <class V2>
-inline lane_t<V2> length_in_texels(const Texture& t, const V2& d) {
+inline lane_t<V2> length_in_texels(const Texture& t, V2 d) {
   using F = lane_t<V2>;
   using D = lane_of<double, F>;
   const D x = lane_cast<D>(d.x) * double(t.width()), y = lane_cast<D>(d.y) * double(t.height());
@@ -253,7 +253,7 @@ inline auto per_active_lane(const M& active, Read&& read) {
 
 // sample_at_lod for uv in lanes: the gather where it applies, else each lane's float sample.
 template <class V2, class F>
-inline Vec4<F> sample_at_lod(const Sampler2D& sampler, const V2& uv, const F& lod, const mask_t<V2>& active) {
+inline Vec4<F> sample_at_lod(const Sampler2D& sampler, V2 uv, F lod, mask_t<V2> active) {
   if constexpr (is_wide<F>) {
     WVec4 out;
     if (sample_at_lod_lanes(sampler, uv, lod, active, out)) return out;
@@ -267,27 +267,27 @@ inline Vec4<F> sample_at_lod(const Sampler2D& sampler, const V2& uv, const F& lo
 
 // textureLod(sampler, uv, lod): `lod` before the sampler's bias and clamp.
 template <class V2>
-inline Vec4<lane_t<V2>> texture_lod(const Sampler2D& sampler, const V2& uv, const lane_t<V2>& lod,
-                                    const mask_t<V2>& active = mask_t<V2>(true)) {
+inline Vec4<lane_t<V2>> texture_lod(const Sampler2D& sampler, V2 uv, lane_t<V2> lod,
+                                    mask_t<V2> active = mask_t<V2>(true)) {
   counters().texture_samples += std::uint64_t(count_lanes(active));
   return detail::sample_at_lod(sampler, uv, lod, active);
 }
 
 // texture2D(sampler, uv): level 0's filter (textureLod at 0).
 template <class V2>
-inline Vec4<lane_t<V2>> texture(const Sampler2D& sampler, const V2& uv, const mask_t<V2>& active = mask_t<V2>(true)) {
+inline Vec4<lane_t<V2>> texture(const Sampler2D& sampler, V2 uv, mask_t<V2> active = mask_t<V2>(true)) {
   return texture_lod(sampler, uv, lane_t<V2>(0.0f), active);
 }
 template <class V2>
-inline Vec4<lane_t<V2>> texture2D(const Sampler2D& sampler, const V2& uv, const mask_t<V2>& active = mask_t<V2>(true)) {
+inline Vec4<lane_t<V2>> texture2D(const Sampler2D& sampler, V2 uv, mask_t<V2> active = mask_t<V2>(true)) {
   return texture(sampler, uv, active);
 }
 
 // textureGrad(sampler, uv, dFdx(uv), dFdy(uv)): λ = log2(ρ) from the footprint. Anisotropic
 // filtering (max_anisotropy > 1 with mipmaps) is sampler.cpp's texture_grad_anisotropic, per lane.
 template <class V2>
-inline Vec4<lane_t<V2>> texture_grad(const Sampler2D& sampler, const V2& uv, const V2& duv_dx, const V2& duv_dy,
-                                     const mask_t<V2>& active = mask_t<V2>(true)) {
+inline Vec4<lane_t<V2>> texture_grad(const Sampler2D& sampler, V2 uv, V2 duv_dx, V2 duv_dy,
+                                     mask_t<V2> active = mask_t<V2>(true)) {
   using F = lane_t<V2>;
   counters().texture_samples += std::uint64_t(count_lanes(active));
   const Texture& t = *sampler.texture;

@@ -53,8 +53,8 @@ namespace detail {
 
 // The material's diffuse colour, multiplied by the base-colour texel when there is a texture.
 template <class V2>
-inline Vec3<lane_t<V2>> textured_diffuse(const Material& m, const Sampler2D& base_color, const V2& uv,
-                                         const V2& duv_dx, const V2& duv_dy, const mask_t<V2>& active) {
+inline Vec3<lane_t<V2>> textured_diffuse(const Material& m, const Sampler2D& base_color, V2 uv,
+                                         V2 duv_dx, V2 duv_dy, mask_t<V2> active) {
   using V = Vec3<lane_t<V2>>;
   if (!base_color.texture) return V(m.diffuse);
   return m.diffuse * xyz(texture_grad(base_color, uv, duv_dx, duv_dy, active));
@@ -62,23 +62,18 @@ inline Vec3<lane_t<V2>> textured_diffuse(const Material& m, const Sampler2D& bas
 
 // The tangent-space normal at uv: decode_normal of the filtered texel, or (0, 0, 1) without a map.
 template <class V2>
-inline Vec3<lane_t<V2>> map_normal(const Sampler2D& map, NormalMapConvention convention, const V2& uv,
-                                   const V2& duv_dx, const V2& duv_dy, const mask_t<V2>& active) {
+inline Vec3<lane_t<V2>> map_normal(const Sampler2D& map, NormalMapConvention convention, V2 uv,
+                                   V2 duv_dx, V2 duv_dy, mask_t<V2> active) {
   using V = Vec3<lane_t<V2>>;
   if (!map.texture) return V(vec3(0, 0, 1));
   return decode_normal(texture_grad(map, uv, duv_dx, duv_dy, active), convention, V(vec3(0, 0, 1)));
 }
 
-// TBN · n_t with the frame rebuilt from the interpolated normal and tangent (tangent_frame,
-// geometry/tangents.hpp). The frame is geometry/tangents.cpp's float function, one lane at a time.
+// TBN · n_t with the frame rebuilt from the interpolated normal and tangent (tangent_frame_of,
+// geometry/tangents.hpp), every lane at once.
 template <class V, class V4>
-inline V tangent_to_world(const V& normal, const V4& tangent, const V& n_t, const mask_t<V>& active) {
-  V n = n_t;
-  for_each_lane(active, [&](int i) {
-    const vec4 t = lane(tangent, i);
-    set_lane(n, i, tangent_frame(lane(normal, i), vec3(t), t.w) * lane(n_t, i));
-  });
-  return n;
+inline V tangent_to_world(V normal, V4 tangent, V n_t, mask_t<V> active) {
+  return tangent_frame_of(normal, xyz(tangent), tangent.w, active) * n_t;
 }
 
 // +1, or −1 when the model matrix mirrors (see the frame above).

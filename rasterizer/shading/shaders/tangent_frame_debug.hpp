@@ -40,22 +40,32 @@ enum class TangentFrameView {
   mapped_normal,  // TBN · decode_normal(normal_map texel): the normal a normal-mapping shader lights
 };
 
-// The linear colour that saves (8-bit sRGB) as v × 0.5 + 0.5.
+// The linear colour that saves (8-bit sRGB) as v × 0.5 + 0.5; in lanes, each active lane's.
 inline vec4 encode_debug_direction(vec3 v) {
   const vec3 e = v * 0.5f + 0.5f;
   return vec4(srgb_to_linear(e.r), srgb_to_linear(e.g), srgb_to_linear(e.b), 1.0f);
 }
+inline WVec4 encode_debug_direction(const WVec3& v, const WMask& active) {
+  WVec4 out(vec4(0));
+  for_each_lane(active, [&](int i) { out.set_lane(i, encode_debug_direction(v.lane(i))); });
+  return out;
+}
+inline vec4 encode_debug_direction(vec3 v, bool) { return encode_debug_direction(v); }
 // The direction back from a render target's colour (the inverse of encode_debug_direction).
 inline vec3 decode_debug_direction(vec4 c) {
   return vec3(linear_to_srgb(c.r), linear_to_srgb(c.g), linear_to_srgb(c.b)) * 2.0f - 1.0f;
 }
 
+// fragment() is written once over the lane type (pipeline/shader.hpp): the frame in lanes
+// (tangent_frame_of), the colour encoding per lane.
 struct TangentFrameDebugShader {
-  struct Varyings {
-    vec2 uv;
-    vec3 normal;   // normals · normal
-    vec4 tangent;  // xyz: mat3(model) · tangent.xyz; w: tangent.w · sign(det mat3(model))
+  template <class F>
+  struct VaryingsOf {
+    Vec2<F> uv;
+    Vec3<F> normal;   // normals · normal
+    Vec4<F> tangent;  // xyz: mat3(model) · tangent.xyz; w: tangent.w · sign(det mat3(model))
   };
+  using Varyings = VaryingsOf<float>;
   mat4 model{1}, view_projection{1};
   mat3 normals{1};  // normal_matrix(model)
   TangentFrameView view = TangentFrameView::tangent;
@@ -71,57 +81,26 @@ struct TangentFrameDebugShader {
             {in.uv, normals * in.normal, vec4(mat3(model) * vec3(in.tangent), in.tangent.w * mirror)}};
   }
 
-  std::optional<vec4> fragment(const Fragment<Varyings>& f) const {
-    const Varyings& in = f.varyings;
-    const mat3 tbn = tangent_frame(in.normal, vec3(in.tangent), in.tangent.w);  // columns T, B, N
+  template <class Frag>
+  FragmentColor<Frag> fragment(const Frag& f) const {
+    using F = typename Frag::Lane;
+    using V = Vec3<F>;
+    const auto& in = f.varyings;
+    const Frame<V> tbn = tangent_frame_of(in.normal, xyz(in.tangent), in.tangent.w, f.active);  // columns T, B, N
     switch (view) {
-      case TangentFrameView::tangent: return encode_debug_direction(tbn[0]);
-      case TangentFrameView::bitangent: return encode_debug_direction(tbn[1]);
-      case TangentFrameView::normal: return encode_debug_direction(tbn[2]);
-      case TangentFrameView::handedness: return in.tangent.w < 0 ? mirrored : right_handed;
+      case TangentFrameView::tangent: return {encode_debug_direction(tbn.t, f.active)};
+      case TangentFrameView::bitangent: return {encode_debug_direction(tbn.b, f.active)};
+      case TangentFrameView::normal: return {encode_debug_direction(tbn.n, f.active)};
+      case TangentFrameView::handedness: return {select(in.tangent.w < 0.0f, Vec4<F>(mirrored), Vec4<F>(right_handed))};
       case TangentFrameView::mapped_normal: {
-        vec3 n(0, 0, 1);
+        V n(vec3(0, 0, 1));
         if (normal_map.texture)
-          n = decode_normal(texture_grad(normal_map, in.uv, f.dFdx().uv, f.dFdy().uv), convention, vec3(0, 0, 1));
-        return encode_debug_direction(glm::normalize(tbn * n));  // TBN is orthonormal: |tbn · n| = 1 up to rounding
+          n = decode_normal(texture_grad(normal_map, in.uv, f.dFdx().uv, f.dFdy().uv, f.active), convention,
+                            V(vec3(0, 0, 1)));
+        return {encode_debug_direction(normalize(tbn * n), f.active)};  // TBN is orthonormal: |tbn · n| = 1 up to rounding
       }
     }
-    return std::nullopt;
-  }
-
-  // The same for 8 pixels (pipeline/wide_fragment.hpp): the map's level of detail in lanes, then
-  // each lane's frame and colour by the scalar formulas above (a debug view: its work is the
-  // frame, which tangents.cpp builds one at a time).
-  struct WideVaryings {
-    WVec2 uv;
-    WVec3 normal;
-    WVec4 tangent;
-  };
-  WideColor fragment(const WideFragment<Varyings, WideVaryings>& f) const {
-    const WideVaryings& in = f.varyings;
-    WVec4 map(vec4(0));
-    if (view == TangentFrameView::mapped_normal && normal_map.texture)
-      map = texture_grad(normal_map, in.uv, f.dFdx().uv, f.dFdy().uv, f.active);
-    WVec4 out(vec4(0));
-    for (int i = 0; i < kWideLanes; ++i) {
-      if (!f.active[std::size_t(i)]) continue;
-      const vec4 t = in.tangent.lane(i);
-      const mat3 tbn = tangent_frame(in.normal.lane(i), vec3(t), t.w);
-      vec4 c(0);
-      switch (view) {
-        case TangentFrameView::tangent: c = encode_debug_direction(tbn[0]); break;
-        case TangentFrameView::bitangent: c = encode_debug_direction(tbn[1]); break;
-        case TangentFrameView::normal: c = encode_debug_direction(tbn[2]); break;
-        case TangentFrameView::handedness: c = t.w < 0 ? mirrored : right_handed; break;
-        case TangentFrameView::mapped_normal: {
-          const vec3 n = normal_map.texture ? decode_normal(map.lane(i), convention, vec3(0, 0, 1)) : vec3(0, 0, 1);
-          c = encode_debug_direction(glm::normalize(tbn * n));
-          break;
-        }
-      }
-      out.set_lane(i, c);
-    }
-    return {out};
+    return FragmentColor<Frag>{};
   }
 };
 
