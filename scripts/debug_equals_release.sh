@@ -3,6 +3,16 @@
 # Release build, and checks that the two renders of each scene are the same file, byte for
 # byte (and that each equals its golden image, which the tests themselves check).
 # Run after scripts/setup.sh (which builds build/release). Called by scripts/test.sh.
+#
+#   bash scripts/debug_equals_release.sh                    # renders both builds' golden scenes
+#   bash scripts/debug_equals_release.sh --release-rendered # the Release renders are already in
+#                                                           # build/release/tests/test_output (test.sh's step 1 wrote them)
+#
+# The Debug build here is build/debug-check: -O0 -g0 and only the test programs. -g changes no
+# generated code (GCC and clang guarantee it), so -O0 -g0 computes what the debug preset's -O0 -g
+# computes, and skipping the debug information and the examples, tools, benchmarks and course
+# kit makes it a shorter build (docs/instructors.md has its time). build/debug, the build to
+# step through, is left alone.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
@@ -10,10 +20,17 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 programs=(hello_texture_test photo_cube_test texture_filtering_test shading_models_test lit_texture_test
           normal_mapping_example_test lod_normal_map_test debug_views_test pbr_test file_materials_test)
 
-cmake --preset debug >/dev/null
-cmake --build --preset debug --target "${programs[@]}"
-for build in release debug; do
-  cmake --build --preset "$build" --target "${programs[@]}" >/dev/null
+release_rendered=false
+[ "${1:-}" = "--release-rendered" ] && release_rendered=true
+werror="${GLASS_WERROR:-OFF}"
+[ -n "$werror" ] || werror=OFF
+cmake -S . -B build/debug-check -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O0 -g0" -DGLASS_WERROR="$werror" \
+      -DGLASS_BUILD_EXAMPLES=OFF -DGLASS_BUILD_BENCHMARKS=OFF -DGLASS_BUILD_TOOLS=OFF -DGLASS_BUILD_COURSE=OFF >/dev/null
+cmake --build build/debug-check -j 2 --target "${programs[@]}"
+builds=(debug-check)
+$release_rendered || builds=(release debug-check)
+for build in "${builds[@]}"; do
+  [ "$build" = release ] && cmake --build --preset release --target "${programs[@]}" >/dev/null
   for p in "${programs[@]}"; do
     # Only the golden comparisons: they write the renders this script compares.
     "build/$build/tests/$p" --gtest_filter='*Golden*' --gtest_brief=1 >/dev/null ||
@@ -24,7 +41,7 @@ done
 status=0 count=0
 for golden in images/golden/*.png; do
   name=$(basename "$golden")
-  r=build/release/tests/test_output/$name d=build/debug/tests/test_output/$name
+  r=build/release/tests/test_output/$name d=build/debug-check/tests/test_output/$name
   if [ ! -f "$r" ] || [ ! -f "$d" ]; then
     echo "debug_equals_release: no render of $name in both builds (is its test filtered out?)" >&2; status=1; continue
   fi

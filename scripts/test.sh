@@ -19,7 +19,7 @@ ctest --preset release
 step "2/5 the installed package and a consumer project"
 bash scripts/consumer.sh build/release  # installs the tree step 1 tested
 step "3/5 Debug equals Release"
-bash scripts/debug_equals_release.sh
+bash scripts/debug_equals_release.sh --release-rendered  # step 1 rendered the Release golden scenes
 step "4/5 tests under AddressSanitizer + UBSan"
 bash scripts/asan.sh  # the asan preset's build, each test program run once (ctest's one process a test is slow under ASan)
 step "5/5 fuzzing"

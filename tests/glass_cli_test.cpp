@@ -105,7 +105,8 @@ Outcome run_glass(const std::vector<std::string>& args, const std::string& tag, 
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
-std::string minimal_scene() { return std::string(GLASS_SCENES_DIR) + "/minimal.json"; }
+// (A path, not a string sum: GCC 12 at -O3 gives that sum a false -Warray-bounds, and CI builds with -Werror.)
+std::string minimal_scene() { return (fs::path(GLASS_SCENES_DIR) / "minimal.json").string(); }
 
 // --- Usage: these need neither a scene file nor the renderer. --------------------------------
 
