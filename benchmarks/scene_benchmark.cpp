@@ -35,14 +35,17 @@ Scene sphere_scene(bool textured) {
   return scene;
 }
 
-// Every effect the lecture's uber-shader could have, each behind a uniform flag.
+// Every effect the lecture's uber-shader could have, each behind a uniform flag; fragment()
+// written once over the lane type, so that it takes the wide path as the other two do.
 struct RuntimeFlagsShader {
-  struct Varyings {
-    vec3 world_position;
-    vec3 normal;
-    vec2 uv;
-    vec4 tangent;
+  template <class F>
+  struct VaryingsOf {
+    Vec3<F> world_position;
+    Vec3<F> normal;
+    Vec2<F> uv;
+    Vec4<F> tangent;
   };
+  using Varyings = VaryingsOf<float>;
   mat4 model{1}, view_projection{1};
   mat3 normals{1};
   const Lights* lights = nullptr;
@@ -55,18 +58,22 @@ struct RuntimeFlagsShader {
     const vec4 world = model * vec4(in.position, 1.0f);
     return {view_projection * world, {vec3(world), normals * in.normal, in.uv, in.tangent}};
   }
-  std::optional<vec4> fragment(const Fragment<Varyings>& f) const {
-    Material m = material;
-    vec3 n = safe_normalize(f.varyings.normal);
+  template <class Frag>
+  FragmentColor<Frag> fragment(const Frag& f) const {
+    using F = typename Frag::Lane;
+    using V = Vec3<F>;
+    const auto& in = f.varyings;
+    V diffuse(material.diffuse);
+    V n = safe_normalize(in.normal, V(vec3(0, 0, 1)), f.active);
     if (use_texture || use_normal_map) {
-      const vec2 dx = f.dFdx().uv, dy = f.dFdy().uv;
-      if (use_texture) m.diffuse *= vec3(texture_grad(base_color, f.varyings.uv, dx, dy));
+      const Vec2<F> dx = f.dFdx().uv, dy = f.dFdy().uv;
+      if (use_texture) diffuse = material.diffuse * xyz(texture_grad(base_color, in.uv, dx, dy, f.active));
       if (use_normal_map)
-        n = tangent_frame(n, vec3(f.varyings.tangent), f.varyings.tangent.w) *
-            decode_normal(texture_grad(normal_map, f.varyings.uv, dx, dy));
+        n = tangent_frame_of(n, xyz(in.tangent), in.tangent.w, f.active) *
+            decode_normal(texture_grad(normal_map, in.uv, dx, dy, f.active));
     }
-    if (!use_lighting) return vec4(m.diffuse, 1);
-    return vec4(shade(*lights, m, f.varyings.world_position, n, eye), 1.0f);
+    if (!use_lighting) return {Vec4<F>(diffuse, F(1.0f))};
+    return {Vec4<F>(shade(*lights, material, diffuse, in.world_position, n, eye, f.active), F(1.0f))};
   }
 };
 

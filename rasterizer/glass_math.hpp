@@ -1,6 +1,6 @@
 // Glass's own log2, exp2 and pow, the transcendental functions a fragment shader calls (pow
-// for the specular lobe, log2 for the texture LOD). DESIGN.md, "The scalar path is the
-// specification; the wide path is proven equal": each function is written once, as a
+// for the specular lobe, log2 for the texture LOD). The scalar path is the specification and
+// the wide path is proven equal (docs/pipeline.md, 2x2 quads): each function is written once, as a
 // template over the lane type F (float, or WFloat's 8 lanes), and both the scalar and the
 // wide overload call that template, so the two give the same bits by construction. Nothing
 // here calls the C library: glibc's powf is not the same function in its FMA and its SSE2

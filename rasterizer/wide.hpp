@@ -1,8 +1,8 @@
 // The wide path's one door to SIMD: GCC 12's std::experimental::simd (the Parallelism TS v2,
 // in libstdc++ and usable from clang 14; no new dependency).
 //
-// Why this layer (the choice DESIGN.md asks to be argued; DESIGN.md lives outside the
-// repository, so the argument is kept here). The three candidates Debian 12 has:
+// Why this layer (a choice of dependency is argued where it is made). The three candidates
+// Debian 12 has:
 //   - std::experimental::simd: in the compilers' standard library already (no package, nothing
 //     for a course's machine to install); value semantics and operators, so wide code reads
 //     like the scalar GLM code it mirrors; the operations are the compiler's vector

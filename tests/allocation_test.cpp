@@ -1,5 +1,5 @@
 // No allocation in the steady state: a draw repeated with the same sizes allocates nothing
-// after the first (DESIGN.md, "Memory in the hot path is kept and reused across draws";
+// after the first (docs/pipeline.md, tiles and threads: memory in the hot path is kept and reused;
 // tiles.hpp's kept_for_next_draw). Every operator new in this program, on any thread, is
 // counted while a test asks for it; the tenth of ten identical draws must count zero.
 #include <atomic>

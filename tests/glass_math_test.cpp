@@ -2,7 +2,7 @@
 // library's double-precision functions (which are within about half a double ulp, i.e.
 // ~1e-9 of a float ulp: as good as exact here), on dense sweeps; every special value the
 // header's table promises; the exact cases; and, for every swept input, that the 8-lane
-// WFloat overloads give the same bits as the scalar ones (DESIGN.md: the scalar path is
+// WFloat overloads give the same bits as the scalar ones (docs/pipeline.md: the scalar path is
 // the specification, the wide path is proven equal).
 //
 // Error measure: |result - ref| / ulp(f), with ref the double reference and f the float

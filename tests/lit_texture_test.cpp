@@ -1,5 +1,7 @@
 // Lesson 5 end to end: the golden four-panel sheet, and each panel's switches doing what
 // the lecture's shader says, checked on the render.
+#include <cstring>
+
 #include "05_lit_texture/lit_texture.hpp"
 #include "test_util.hpp"
 
@@ -22,6 +24,19 @@ glass::RenderTarget panel(bool lighting, bool textures, glass::DrawStats* stats 
   const glass::DrawStats s = lit_texture::draw_scene(t, cat(), lighting, textures, t.rect());
   if (stats) *stats = s;
   return t;
+}
+
+// The shader is written once over the lane type: each panel drawn one pixel at a time and 8 at a
+// time (ShadingPath::wide) is the same image, bit for bit (tests/wide_fragment_test.cpp's
+// counts show the wide instantiation running).
+TEST(LitTexture, TheShaderWrittenOnceDrawsTheSameBitsOnBothPaths) {
+  for (const lit_texture::Panel& p : lit_texture::kPanels) {
+    glass::RenderTarget scalar(200, 150), wide(200, 150);
+    lit_texture::draw_scene(scalar, cat(), p.use_lighting, p.use_textures, scalar.rect(), glass::ShadingPath::scalar);
+    lit_texture::draw_scene(wide, cat(), p.use_lighting, p.use_textures, wide.rect(), glass::ShadingPath::wide);
+    EXPECT_EQ(std::memcmp(&scalar.color(0, 0), &wide.color(0, 0), sizeof(glm::vec4) * 200 * 150), 0) << p.label;
+  }
+  static_assert(glass::has_wide_fragment<glass::LitTextureShader>);
 }
 
 TEST(LitTexture, WithoutEitherSwitchTheCubeIsWhite) {

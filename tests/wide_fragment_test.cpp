@@ -362,6 +362,66 @@ struct ScalarOnly {
 static_assert(!glass::has_wide_fragment<ScalarOnly>);
 static_assert(glass::has_wide_fragment<glass::LitTextureShader>);
 
+// A user's shader written once over the lane type (shader.hpp's form): one fragment() body, both
+// paths, the same bits. Blinn-Phong on a texel, as a student would write it against the library.
+std::atomic<int> written_once_wide_calls{0};
+struct WrittenOnce {
+  template <class F>
+  struct VaryingsOf {
+    glass::Vec3<F> position;
+    glass::Vec3<F> normal;
+    glass::Vec2<F> uv;
+  };
+  using Varyings = VaryingsOf<float>;
+  glm::mat4 view_projection{1};
+  const glass::Lights* lights = nullptr;
+  glass::Material material{.specular = vec3(0.4f)};
+  vec3 eye{0, 0, 3};
+  glass::Sampler2D sampler;
+  glass::VertexOut<Varyings> vertex(const glass::MeshVertex& in) const {
+    return {view_projection * vec4(in.position, 1), {in.position, in.normal, in.uv}};
+  }
+  template <class Frag>
+  glass::FragmentColor<Frag> fragment(const Frag& f) const {
+    using F = typename Frag::Lane;
+    using V = glass::Vec3<F>;
+    if constexpr (glass::is_wide<F>) ++written_once_wide_calls;
+    const V n = glass::safe_normalize(f.varyings.normal, V(vec3(0, 0, 1)), f.active);
+    const glass::Vec4<F> texel = glass::texture_grad(sampler, f.varyings.uv, f.dFdx().uv, f.dFdy().uv, f.active);
+    const V diffuse = material.diffuse * glass::xyz(texel);
+    // A branch on a lane value is a select: the lanes facing away are darkened.
+    const V lit = glass::shade(*lights, material, diffuse, f.varyings.position, n, eye, f.active);
+    const V c = glass::select(dot(n, V(vec3(0, 0, 1))) < 0.0f, lit * 0.5f, lit);
+    return {glass::Vec4<F>(c, F(1.0f))};
+  }
+};
+static_assert(glass::has_wide_fragment<WrittenOnce>);
+// Every library shader with a wide path has it from its one fragment() body.
+static_assert(glass::has_wide_fragment<glass::PhongShader> && glass::has_wide_fragment<glass::GouraudShader> &&
+              glass::has_wide_fragment<glass::FlatShader> && glass::has_wide_fragment<glass::WorldSpaceNormalMapShader> &&
+              glass::has_wide_fragment<glass::TangentSpaceNormalMapShader> &&
+              glass::has_wide_fragment<glass::TangentFrameDebugShader>);
+
+TEST(WideFragment, AShaderWrittenOnceGivesTheSameBitsOnBothPaths) {
+  glass::Image checks(32, 32);
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 32; ++x) checks.at(x, y) = ((x / 4 + y / 4) % 2) ? vec4(1) : vec4(0.2f, 0.4f, 0.8f, 1);
+  const glass::Texture texture(checks);
+  glass::Lights lights;
+  lights.points.push_back(glass::PointLight{.position = vec3(1, 2, 3)});
+  lights.directionals.push_back(glass::DirectionalLight{.direction = vec3(0, -1, -1), .color = vec3(0.3f)});
+  WrittenOnce shader;
+  shader.view_projection = glm::perspective(1.0f, 1.0f, 0.1f, 10.0f) * glm::lookAt(vec3(0, 0, 3), vec3(0), vec3(0, 1, 0));
+  shader.lights = &lights;
+  shader.sampler = {&texture, {.mip_filter = glass::MipFilter::linear}};
+  const glass::Mesh sphere = glass::make_uv_sphere(24, 12);
+  glass::RenderTarget warm(16, 16);
+  glass::draw(warm, sphere, shader);  // the mip chain is built (and counted) on first use: not in the comparison
+  written_once_wide_calls = 0;
+  EXPECT_EQ(glass::wide_scalar_difference(sphere, shader), "");
+  EXPECT_GT(written_once_wide_calls, 100);  // the wide instantiation ran
+}
+
 TEST(WideFragment, AUserShaderWithAWideFragmentAgreesInOneLine) {
   NormalColour shader;
   shader.view_projection = glm::perspective(1.0f, 1.0f, 0.1f, 10.0f) * glm::lookAt(vec3(0, 0, 3), vec3(0), vec3(0, 1, 0));

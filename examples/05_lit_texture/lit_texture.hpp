@@ -21,8 +21,11 @@ namespace lit_texture {
 inline const glm::vec3 kEye(2.6f, 2.0f, 3.4f), kLight(-0.6f, 1.4f, 2.4f);
 
 // Draws the cube into `viewport` of `target` (cleared there first).
+// `path`: the shader's one fragment() body runs for one pixel at a time (scalar) or for 8 in SIMD
+// lanes (wide); automatic takes the wide path with more than one thread. The image is the same.
 inline glass::DrawStats draw_scene(glass::RenderTarget& target, const glass::Texture& texture, bool use_lighting,
-                                   bool use_textures, glass::Rect viewport) {
+                                   bool use_textures, glass::Rect viewport,
+                                   glass::ShadingPath path = glass::ShadingPath::automatic) {
   const float aspect = float(viewport.x1 - viewport.x0) / float(viewport.y1 - viewport.y0);
   const glass::Camera camera{.eye = kEye, .target = glm::vec3(0), .fov_y_degrees = 45};
   const glm::mat4 model = glm::rotate(glm::mat4(1.0f), glm::radians(-10.0f), glm::vec3(0, 1, 0));
@@ -31,7 +34,8 @@ inline glass::DrawStats draw_scene(glass::RenderTarget& target, const glass::Tex
                                  .use_textures = use_textures, .ambient_color = glm::vec3(0.2f),
                                  .point_lighting_location = kLight, .point_lighting_color = glm::vec3(0.8f),
                                  .sampler = {&texture, {}}};
-  const glass::DrawOptions options{.cull = glass::Cull::back, .viewport = viewport, .scissor = viewport};
+  const glass::DrawOptions options{.cull = glass::Cull::back, .viewport = viewport, .scissor = viewport,
+                                   .shading = path};
   for (int y = viewport.y0; y < viewport.y1; ++y)
     for (int x = viewport.x0; x < viewport.x1; ++x) target.color(x, y) = glm::vec4(0.02f, 0.02f, 0.03f, 1.0f);
   return glass::draw(target, glass::make_cube(), shader, options);

@@ -1,4 +1,6 @@
-// draw<Shader>(): the whole pipeline, one stage a call, in the order of DESIGN.md's diagram.
+// draw<Shader>(): the whole pipeline, one stage a call, in the order of docs/pipeline.md's
+// diagram (vertex stage, assembly, clipping, setup, tiles, rasterization, depth,
+// interpolation, fragment stage, write).
 #pragma once
 
 #include <bit>
@@ -13,6 +15,7 @@
 #include "counters.hpp"
 #include "debug_break.hpp"
 #include "depth.hpp"
+#include "fragment_stage.hpp"
 #include "inline.hpp"
 #include "interpolate.hpp"
 #include "options.hpp"
@@ -47,66 +50,6 @@ inline Rect draw_pixels(const RenderTarget& target, const Rect& viewport, const 
   Rect r = intersect(target.rect(), viewport);
   if (options.scissor) r = intersect(r, *options.scissor);
   return r;
-}
-
-// An optimisation barrier for one float (it stays a scalar in a register; no instruction).
-inline void keep_scalar(float& v) {
-#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
-  asm("" : "+x"(v));
-#elif defined(__GNUC__)
-  asm("" : "+r"(v));
-#else
-  (void)v;
-#endif
-}
-
-// Depth test, fragment shader, write: one covered pixel. The depth test runs first; the
-// depth is written only for fragments the shader keeps, so testing early gives exactly
-// GL's late-test result (a Glass shader cannot write depth). `trace` is null except for
-// the traced pixel (trace.hpp), whose fragment is recorded step by step.
-template <class Shader>
-GLASS_INLINE_FRAGMENT inline void process_fragment(RenderTarget& target, const Shader& shader,
-                                                  const Triangle<varying_count<varyings_of<Shader>>>& t, int x, int y,
-                                                  const EdgeValues& e, const DrawOptions& options, bool depth_test,
-                                                  std::uint32_t primitive_id, DrawStats& stats, FragmentTrace* trace) {
-  ++stats.fragments_generated;
-  const vec3 lambda = screen_barycentrics(t, e);
-  const float depth = interpolate_depth(t, lambda);
-  if (trace) [[unlikely]] {
-    trace_coverage(*trace, t, e, lambda, depth, depth_test ? std::optional<float>(target.depth(x, y)) : std::nullopt,
-                   options.interpolation);
-    trace->quad = quad_coverage(t, x, y);
-  }
-  if (depth_test && !depth_passes(options.depth_compare, depth, target.depth(x, y))) {
-    if (trace) [[unlikely]]
-      trace->depth_passed = false;
-    return;
-  }
-  ++stats.fragments_depth_passed;
-  Fragment<varyings_of<Shader>> fragment;  // built in place (shader.hpp's fill_fragment says why)
-  fill_fragment(fragment, t, x, y, depth, lambda, options.interpolation, primitive_id);
-  ++stats.fragments_shaded;
-  if (trace) [[unlikely]]
-    trace_varyings(*trace, fragment);
-  break_if_requested(x, y);  // GLASS_BREAK_AT=x,y: the debugger stops here, the shader one step on
-  const std::optional<vec4> color = shade_fragment(shader, fragment, trace);
-  if (!color) {
-    ++stats.fragments_discarded;
-    return;
-  }
-  // Component by component, each through an empty asm the compiler cannot see into, so it
-  // cannot merge the four into one 16-byte load: a shader that is not inlined stores its
-  // colour in pieces (an optional<vec4> returned in memory), and a 16-byte reload of those
-  // stores waits for them to retire (a store-forwarding stall). perf showed it as most of a
-  // flat-shaded fragment's time, and, once GCC had merged four plain component copies, as a
-  // third of a student shader's fragment. An inlined shader's colour stays in registers.
-  float r = color->r, g = color->g, b = color->b, a = color->a;
-  keep_scalar(r), keep_scalar(g), keep_scalar(b), keep_scalar(a);
-  vec4& out = target.color(x, y);
-  out.r = r, out.g = g, out.b = b, out.a = a;
-  if (depth_test && options.depth_write) target.depth(x, y) = depth;
-  if (trace) [[unlikely]]
-    trace->written = true;
 }
 
 // Which vertex of a clipped polygon its fan starts from. The polygon is convex, but its
@@ -271,6 +214,9 @@ bool takes_wide_path(const DrawOptions& options, int threads) {
 template <class Shader, class Vertex>
 DrawStats draw(RenderTarget& target, std::span<const Vertex> vertices, std::span<const std::uint32_t> indices,
                const Shader& shader, const DrawOptions& options = {}) {
+  static_assert(requires { typename Shader::Varyings; },
+                "a shader declares its varyings: struct Varyings { ... };, or, written once over the lane type, "
+                "template <class F> struct VaryingsOf { ... }; using Varyings = VaryingsOf<float>;");
   using V = varyings_of<Shader>;
   constexpr int N = varying_count<V>;
   static_assert(check_varyings<V>());

@@ -36,7 +36,7 @@ enum class Rasterizer {
 enum class ShadingPath {
   automatic,  // wide for a shader that has a wide fragment(), except in the single-threaded mode
               // and in unoptimised (Debug) builds
-  scalar,     // always one fragment at a time (process_fragment, draw.hpp)
+  scalar,     // always one fragment at a time (process_fragment, fragment_stage.hpp)
   wide,       // wide for a shader that has one, at any thread count
 };
 

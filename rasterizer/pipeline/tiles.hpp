@@ -133,8 +133,8 @@ inline void check_tile_count(const TileGrid& grid) {
               " tiles, more than " + std::to_string(kMaxTiles) + ": use a tile_size of at least " + std::to_string(enough));
 }
 
-// Memory a draw keeps for the next one on the same thread (DESIGN.md: a frame allocates nothing
-// after the first). Grown to the largest draw seen, never shrunk: a first touch of a page costs
+// Memory a draw keeps for the next one on the same thread (a frame allocates nothing after the
+// first: docs/pipeline.md's tiles and threads). Grown to the largest draw seen, never shrunk: a first touch of a page costs
 // about 10 µs on these machines, so freeing and re-faulting the bins every frame cost more than
 // binning itself. One per calling thread and type: helper threads work in the caller's.
 template <class T>
@@ -166,7 +166,8 @@ struct TileBins {
 
 // Steps 2 and 3 above for `triangle_count` input triangles.
 //   set_up(i, stats, emit): assembles, clips and sets up input triangle i, calling
-//     emit(const Triangle<N>&, fan, clipped) for each triangle to rasterize;
+//     emit(const Triangle<N>&, fan, clipped, winding) for each triangle to rasterize (draw.hpp's
+//     set_up_primitive says what each argument is);
 //   rasterize(const SetUpTriangle<N>&, tile rect, stats): rasterizes and shades it within the tile.
 // Returns the statistics of both, summed.
 template <int N, class SetUp, class Rasterize>

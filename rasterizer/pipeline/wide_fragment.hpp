@@ -1,6 +1,7 @@
 // The wide path: a 4x2 block of pixels (two 2x2 quads, rasterize_quads.hpp) interpolated
 // and shaded in 8 SIMD lanes at once, with exactly the bits of the scalar path
-// (process_fragment in draw.hpp), which stays the specification.
+// (process_fragment in fragment_stage.hpp), which stays the specification. process_block, in
+// the same file, runs a block through the stage.
 //
 // The contract, with a complete small example, is in shader.hpp (a fragment() written once over the lane type).
 //
@@ -238,82 +239,6 @@ inline std::uint32_t bits_of(const WMask& m) {
   std::uint32_t bits = 0;
   for (int i = 0; i < kWideLanes; ++i) bits |= std::uint32_t(m[std::size_t(i)]) << i;
   return bits;
-}
-
-// E_i at the 8 lanes, each converted int64 to float as screen_barycentrics converts it.
-GLASS_INLINE_FRAGMENT inline WFloat edge_lanes(const QuadBlock& b, int i) {
-  return WFloat([&](auto lane) { return float(b.edge[std::size_t(i)][lane]); });
-}
-
-// One block through the wide path: per lane exactly process_fragment's steps and values
-// (screen_barycentrics, interpolate_depth, the depth test, varying_weights,
-// interpolate_varyings, the shader, the write), eight at a time.
-template <class Shader>
-GLASS_FLATTEN_BLOCK inline void process_block(RenderTarget& target, const Shader& shader,
-                                               const Triangle<varying_count<varyings_of<Shader>>>& t,
-                                               const QuadBlock& b, const DrawOptions& options, bool depth_test,
-                                               std::uint32_t primitive_id, DrawStats& stats) {
-  using V = varyings_of<Shader>;
-  using WV = wide_varyings_of<Shader>;
-  constexpr int N = varying_count<V>;
-  stats.fragments_generated += std::uint64_t(std::popcount(b.covered));
-  const WVec3 lambda(edge_lanes(b, 0) * t.inv_area2, edge_lanes(b, 1) * t.inv_area2, edge_lanes(b, 2) * t.inv_area2);
-  const WFloat depth = interpolate_depth(t, lambda);
-  std::uint32_t passed = b.covered;
-  if (depth_test) {
-    // Read lane by lane, not through an array: a 32-byte load of eight 4-byte stores waits
-    // for them (store forwarding fails), which perf showed as a fifth of the block's time.
-    // Only covered lanes are read: a helper's pixel may be another tile's, another thread's.
-    const WFloat stored([&](auto lane) {
-      return (b.covered >> int(lane)) & 1u ? target.depth(b.x0 + int(lane) % 4, b.y0 + int(lane) / 4) : 0.0f;
-    });
-    passed &= bits_of(depth_passes(options.depth_compare, depth, stored));
-  }
-  if (!passed) return;
-  const int count = std::popcount(passed);
-  stats.fragments_depth_passed += std::uint64_t(count);
-  stats.fragments_shaded += std::uint64_t(count);
-
-  // varying_weights and interpolate_varyings, the same templates as process_fragment's at 8 lanes
-  WideFragment<V, WV> f;
-  f.lambda_ = lambda;
-  f.mode_ = options.interpolation;
-  auto& floats = f.floats_;
-  if (options.interpolation == Interpolation::flat) {
-    for (int k = 0; k < N; ++k) floats[std::size_t(k)] = WFloat(t.provoking[std::size_t(k)]);
-  } else {
-    if (options.interpolation == Interpolation::perspective) {
-      const WFloat sum = perspective_denominator(t, lambda);
-      f.regular_ = all_of(isfinite(1.0f / sum) && sum > 0.0f);
-    }
-    f.mu_ = varying_weights(t, lambda, options.interpolation, lanes_of(passed));
-    interpolate_varyings_into(t, f.mu_, floats);
-  }
-  f.block = {b.x0, b.y0};
-  f.active = lanes_of(passed);
-  f.position.x = WFloat([&](auto i) { return float(b.x0 + int(i) % 4) + 0.5f; });
-  f.position.y = WFloat([&](auto i) { return float(b.y0 + int(i) / 4) + 0.5f; });
-  f.depth = depth;
-  f.front_facing = t.front_facing;
-  f.varyings = detail::wide_from_floats<WV, N>(floats, std::make_index_sequence<detail::count_members<WV>()>{});
-  f.primitive_id = primitive_id;
-  f.triangle_ = &t;
-  const WideColor out = shader.fragment(f);
-  const std::uint32_t discarded = passed & bits_of(out.discarded);
-  stats.fragments_discarded += std::uint64_t(std::popcount(discarded));
-  const std::uint32_t written = passed & ~discarded;
-  alignas(32) float c[4][kBlockLanes];
-  store_lanes(out.color.x, c[0]), store_lanes(out.color.y, c[1]), store_lanes(out.color.z, c[2]),
-      store_lanes(out.color.w, c[3]);
-  alignas(32) float z[kBlockLanes];
-  store_lanes(depth, z);
-  for (int lane = 0; lane < kBlockLanes; ++lane) {
-    if (!((written >> lane) & 1u)) continue;
-    const int x = b.x0 + lane % 4, y = b.y0 + lane / 4;
-    vec4& o = target.color(x, y);
-    o.r = c[0][lane], o.g = c[1][lane], o.b = c[2][lane], o.a = c[3][lane];
-    if (depth_test && options.depth_write) target.depth(x, y) = z[lane];
-  }
 }
 
 }  // namespace glass

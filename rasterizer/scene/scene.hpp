@@ -114,7 +114,7 @@ struct SceneObject {
   MeshSource mesh = ShapeCube{};
   Transform transform{};
   MaterialDesc material{};
-  // A mesh file's own materials, one per glTF primitive or OBJ material group (materials.hpp tells
+  // A mesh file's own materials, one per glTF primitive or OBJ material group (file_materials.hpp tells
   // how each is read), instead of `material`. A scene file sets it for a mesh file that gives no
   // material, or "material": "from_file". Then `material_overrides` names the keys of `material`
   // (scene-file spellings, e.g. "shading", "roughness", "cull") that replace the file's, key by key.

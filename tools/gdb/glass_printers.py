@@ -166,7 +166,7 @@ def build_pretty_printer():
 
 
 def _process_fragment_frame(command):
-    """The innermost frame of glass::process_fragment (pipeline/draw.hpp) at or above the selected one."""
+    """The innermost frame of glass::process_fragment (pipeline/fragment_stage.hpp) at or above the selected one."""
     frame = gdb.selected_frame()
     while frame is not None:
         if re.match(r"^(void )?glass::process_fragment<", frame.name() or ""):
