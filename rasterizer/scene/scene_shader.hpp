@@ -154,12 +154,13 @@ struct SceneShader {
   // material's diffuse × texel. `tbn`, for a traced fragment: the frame, to trace in tangent space too.
   template <class V>
   V light(V diffuse, V p, V n, mask_t<V> active, const mat3* tbn = nullptr) const {
+    constexpr bool one_fragment = !is_wide<lane_t<V>>;  // (a traced draw is never wide)
     const V v = safe_normalize(eye - p, n, active);
     V c = lights->ambient * diffuse;
-    if (tracing()) [[unlikely]]
+    if (one_fragment && tracing()) [[unlikely]]
       trace_vector("v (to the eye)", v, tbn);
     for_each_light(*lights, p, active, [&](V l, V radiance, mask_t<V> reached) {
-      if (tracing()) [[unlikely]]
+      if (one_fragment && tracing()) [[unlikely]]
         trace_light(n, l, v, radiance, tbn);
       c = select(reached, c + radiance * term(diffuse, n, l, v, reached), c);
     });
@@ -290,7 +291,7 @@ struct SceneShader {
           decode_normal(texture_grad(normal_map, in.uv, duv_dx, duv_dy, active), convention, V(vec3(0, 0, 1)));
       const V n = detail::tangent_to_world(in.normal, in.tangent, mapped, active);
       mat3 tbn(1);
-      if (tracing()) [[unlikely]] {
+      if (!is_wide<F> && tracing()) [[unlikely]] {  // the frame, for a traced fragment's record
         const vec4 t = lane(in.tangent, 0);
         tbn = tangent_frame(lane(in.normal, 0), vec3(t), t.w);
         trace("T", tbn[0]), trace("B", tbn[1]), trace("N", tbn[2]);
