@@ -10,7 +10,7 @@
 #include <string>
 #include <system_error>
 
-#include <geometry/mesh.hpp>
+#include <mesh.hpp>
 
 #include "fuzz_targets.hpp"
 

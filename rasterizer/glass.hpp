@@ -29,7 +29,7 @@
 #include "error.hpp"
 #include "geometry/bake.hpp"
 #include "geometry/gltf.hpp"
-#include "geometry/mesh.hpp"
+#include "mesh.hpp"
 #include "geometry/mikktspace.hpp"
 #include "geometry/obj.hpp"
 #include "geometry/shapes.hpp"

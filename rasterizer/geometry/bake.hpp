@@ -48,7 +48,7 @@
 
 #include "../shading/normal_map.hpp"
 #include "../texture/image.hpp"
-#include "mesh.hpp"
+#include "../mesh.hpp"
 
 namespace glass {
 

@@ -98,7 +98,7 @@
 #include "../texture/sampler.hpp"
 #include "../texture/texture.hpp"
 #include "../texture/uv_transform.hpp"
-#include "mesh.hpp"
+#include "../mesh.hpp"
 
 namespace glass {
 

@@ -37,7 +37,7 @@
 #include <string>
 #include <vector>
 
-#include "mesh.hpp"
+#include "../mesh.hpp"
 
 namespace glass {
 

@@ -3,7 +3,7 @@
 // never NaN (poles and seams included).
 #pragma once
 
-#include "mesh.hpp"
+#include "../mesh.hpp"
 
 namespace glass {
 

@@ -47,7 +47,7 @@
 
 #include <cstddef>
 
-#include "mesh.hpp"
+#include "../mesh.hpp"
 
 namespace glass {
 

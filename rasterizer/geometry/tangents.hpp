@@ -39,7 +39,7 @@
 
 #include "../normalize.hpp"
 #include "../wide.hpp"
-#include "mesh.hpp"
+#include "../mesh.hpp"
 
 namespace glass {
 

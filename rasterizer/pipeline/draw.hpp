@@ -9,7 +9,7 @@
 #include <type_traits>
 
 #include "../error.hpp"
-#include "../geometry/mesh.hpp"
+#include "../mesh.hpp"
 #include "assemble.hpp"
 #include "clip.hpp"
 #include "counters.hpp"

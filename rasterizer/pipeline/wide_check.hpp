@@ -14,7 +14,7 @@
 #include <sstream>
 #include <string>
 
-#include "../geometry/mesh.hpp"
+#include "../mesh.hpp"
 #include "draw.hpp"
 
 namespace glass {

@@ -11,7 +11,7 @@
 #include <optional>
 #include <vector>
 
-#include "../geometry/mesh.hpp"
+#include "../mesh.hpp"
 #include "../geometry/tangents.hpp"
 #include "../pipeline/shader.hpp"
 #include "../shading/normal_map.hpp"

@@ -42,7 +42,7 @@
 #include <vector>
 
 #include "../geometry/gltf.hpp"
-#include "../geometry/mesh.hpp"
+#include "../mesh.hpp"
 #include "../geometry/obj.hpp"
 #include "scene.hpp"
 

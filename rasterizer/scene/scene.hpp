@@ -15,7 +15,7 @@
 #include <variant>
 #include <vector>
 
-#include "../geometry/mesh.hpp"
+#include "../mesh.hpp"
 #include "../geometry/tangents.hpp"
 #include "../math.hpp"
 #include "../pipeline/options.hpp"

@@ -29,7 +29,7 @@
 #include <optional>
 #include <string>
 
-#include "../geometry/mesh.hpp"
+#include "../mesh.hpp"
 #include "../geometry/tangents.hpp"
 #include "../pipeline/shader.hpp"
 #include "../pipeline/trace.hpp"

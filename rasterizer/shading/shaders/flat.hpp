@@ -9,7 +9,7 @@
 
 #include <optional>
 
-#include "../../geometry/mesh.hpp"
+#include "../../mesh.hpp"
 #include "../../pipeline/shader.hpp"
 #include "../../pipeline/trace.hpp"
 #include "../camera.hpp"

@@ -15,7 +15,7 @@
 
 #include <optional>
 
-#include "../../geometry/mesh.hpp"
+#include "../../mesh.hpp"
 #include "../../pipeline/counters.hpp"
 #include "../../pipeline/shader.hpp"
 #include "../../texture/sampler.hpp"

@@ -38,7 +38,7 @@
 #include <string>
 
 #include "../../error.hpp"
-#include "../../geometry/mesh.hpp"
+#include "../../mesh.hpp"
 #include "../../geometry/tangents.hpp"
 #include "../../pipeline/shader.hpp"
 #include "../../texture/sampler.hpp"

@@ -22,7 +22,7 @@
 
 #include <optional>
 
-#include "../../geometry/mesh.hpp"
+#include "../../mesh.hpp"
 #include "../../geometry/tangents.hpp"
 #include "../../pipeline/shader.hpp"
 #include "../../pipeline/trace.hpp"

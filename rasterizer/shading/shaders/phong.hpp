@@ -5,7 +5,7 @@
 #include <optional>
 
 #include "../../pipeline/shader.hpp"
-#include "../../geometry/mesh.hpp"
+#include "../../mesh.hpp"
 #include "../camera.hpp"
 #include "../reflectance.hpp"
 #include "../../pipeline/wide_fragment.hpp"

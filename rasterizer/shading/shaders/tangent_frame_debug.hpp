@@ -23,7 +23,7 @@
 
 #include <optional>
 
-#include "../../geometry/mesh.hpp"
+#include "../../mesh.hpp"
 #include "../../pipeline/shader.hpp"
 #include "../../texture/image.hpp"
 #include "../../texture/sampler.hpp"

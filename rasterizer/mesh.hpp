@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "../math.hpp"
+#include "math.hpp"
 
 namespace glass {
 
