@@ -29,6 +29,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <experimental/simd>
 #include <tuple>
 #include <type_traits>
@@ -298,6 +299,55 @@ inline WVec3 operator*(const mat3& m, const WVec3& v) {
 // glm::mat2 * vec2: each row m[0][i]·x + m[1][i]·y.
 inline WVec2 operator*(const glm::mat2& m, const WVec2& v) {
   return {m[0][0] * v.x + m[1][0] * v.y, m[0][1] * v.x + m[1][1] * v.y};
+}
+
+// ---- Texels: four floats a lane, then lanes -------------------------------------------------
+// A texel is 4 floats side by side (glm::vec4); its reads are cheapest as one 16-byte load, not
+// four float loads into four channels' lanes. Float4 is such a texel in one register (GCC's and
+// clang's vector extension, on every target: SSE, AVX, NEON), with the IEEE operations per
+// element that glm::vec4's operators perform one by one, so arithmetic on Float4 gives each
+// channel the bits it would get as a float (or as one lane of a WFloat). transpose_lanes turns
+// 8 of them (one per lane) into the 4 channels' WFloats: the texels of 8 lanes gathered.
+using Float4 = float __attribute__((vector_size(16)));
+inline Float4 load_float4(const float* p) {
+  Float4 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+namespace detail {
+using Float8 = float __attribute__((vector_size(32)));
+// GCC before 12 has no __builtin_shufflevector (GCC's own __builtin_shuffle takes the indices
+// as a vector; clang has only the former).
+#if defined(__clang__) || __GNUC__ >= 12
+#define GLASS_SHUFFLE(a, b, ...) __builtin_shufflevector(a, b, __VA_ARGS__)
+#else
+using Index4 = std::int32_t __attribute__((vector_size(16)));
+using Index8 = std::int32_t __attribute__((vector_size(32)));
+#define GLASS_SHUFFLE(a, b, ...)                                                       \
+  __builtin_shuffle(a, b, std::conditional_t<sizeof(a) == 16, Index4, Index8>{__VA_ARGS__})
+#endif
+// The two halves' channel c (lanes 0-3 from r, 4-7 from r + 4) as 8 floats.
+inline void transpose_half(const Float4* r, Float4 (&channel)[4]) {
+  const Float4 lo01 = GLASS_SHUFFLE(r[0], r[1], 0, 4, 1, 5), hi01 = GLASS_SHUFFLE(r[0], r[1], 2, 6, 3, 7);
+  const Float4 lo23 = GLASS_SHUFFLE(r[2], r[3], 0, 4, 1, 5), hi23 = GLASS_SHUFFLE(r[2], r[3], 2, 6, 3, 7);
+  channel[0] = GLASS_SHUFFLE(lo01, lo23, 0, 1, 4, 5), channel[1] = GLASS_SHUFFLE(lo01, lo23, 2, 3, 6, 7);
+  channel[2] = GLASS_SHUFFLE(hi01, hi23, 0, 1, 4, 5), channel[3] = GLASS_SHUFFLE(hi01, hi23, 2, 3, 6, 7);
+}
+inline WFloat join_halves(const Float4& a, const Float4& b) {
+  alignas(32) float lanes[kWideLanes];
+  const Float8 v = GLASS_SHUFFLE(a, b, 0, 1, 2, 3, 4, 5, 6, 7);
+  std::memcpy(lanes, &v, sizeof v);
+  return load_lanes(lanes);
+}
+#undef GLASS_SHUFFLE
+}  // namespace detail
+// r[l] is lane l's (x, y, z, w): the result's x holds every lane's x, and so on. Moves only.
+inline WVec4 transpose_lanes(const Float4 (&r)[kWideLanes]) {
+  Float4 low[4], high[4];
+  detail::transpose_half(&r[0], low);
+  detail::transpose_half(&r[4], high);
+  return {detail::join_halves(low[0], high[0]), detail::join_halves(low[1], high[1]),
+          detail::join_halves(low[2], high[2]), detail::join_halves(low[3], high[3])};
 }
 
 }  // namespace glass

@@ -7,6 +7,7 @@
 #include <climits>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <random>
 #include <string>
@@ -963,3 +964,84 @@ TEST(SamplerNonFinite, InfinityClampsToItsEdge) {
 }
 
 }  // namespace
+
+// ---- 8 lanes at once: every lane reads the float path's bits -------------------------------
+
+// Random texels (fractions that no blend rounds the same by accident), odd and power-of-two
+// sizes, and coordinates that land inside, on the seams and far outside: each lane of
+// texture(), texture_lod() and texture_grad() over a WVec2, with a random mask, must be the
+// float call's result bit for bit and count the same samples and texels. A gather that read a
+// neighbouring texel, swapped two lanes or two channels, or blended in another order fails.
+glass::Texture random_texture(std::mt19937& rng, int width, int height) {
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  glass::Image picture(width, height);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) picture.at(x, y) = vec4(unit(rng), unit(rng), unit(rng), unit(rng));
+  return glass::Texture(picture);
+}
+
+bool same_bits(const vec4& a, const vec4& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+std::string text(const vec4& v) {
+  char s[120];
+  std::snprintf(s, sizeof s, "(%.9g, %.9g, %.9g, %.9g)", v.x, v.y, v.z, v.w);
+  return s;
+}
+
+TEST(SamplerLanes, EveryLaneReadsTheFloatPathsBits) {
+  std::mt19937 rng(2026);
+  std::uniform_real_distribution<float> near_unit(-0.1f, 1.1f), far(-40.0f, 40.0f), lod(-2.0f, 9.0f),
+      small(-0.05f, 0.05f);
+  const glass::Filter filters[] = {glass::Filter::nearest, glass::Filter::linear};
+  const glass::MipFilter mips[] = {glass::MipFilter::none, glass::MipFilter::nearest, glass::MipFilter::linear};
+  const Wrap wraps[] = {Wrap::repeat, Wrap::mirrored_repeat, Wrap::clamp_to_edge, Wrap::clamp_to_border};
+  int gathered_blocks = 0;
+  for (const auto& [w, h] : {std::pair{64, 64}, std::pair{37, 23}, std::pair{1, 9}, std::pair{256, 128}}) {
+    const glass::Texture texture = random_texture(rng, w, h);
+    for (int round = 0; round < 600; ++round) {
+      glass::SamplerState s;
+      s.mag_filter = filters[rng() % 2], s.min_filter = filters[rng() % 2], s.mip_filter = mips[rng() % 3];
+      s.wrap_u = wraps[rng() % 4], s.wrap_v = wraps[rng() % 4];
+      s.border_color = vec4(0.25f, 0.5f, 0.75f, 1.0f);
+      s.max_anisotropy = rng() % 4 == 0 ? 4 : 1;
+      const glass::Sampler2D sampler{&texture, s};
+      // Most rounds keep the lanes near one another (a block of pixels), so that the gather
+      // applies; some spread them (the per-lane fallback).
+      const bool spread = rng() % 5 == 0;
+      const vec2 base(near_unit(rng), near_unit(rng));
+      const float base_lod = lod(rng);
+      glass::WVec2 uv, dx, dy;
+      glass::WFloat lods;
+      glass::WMask active(false);
+      for (int l = 0; l < glass::kWideLanes; ++l) {
+        const auto i = std::size_t(l);
+        uv.x[i] = spread ? far(rng) : base.x + small(rng) * 0.2f;
+        uv.y[i] = spread ? far(rng) : base.y + small(rng) * 0.2f;
+        dx.x[i] = small(rng), dx.y[i] = small(rng) * 0.1f, dy.x[i] = small(rng) * 0.1f, dy.y[i] = small(rng);
+        lods[i] = spread ? lod(rng) : base_lod + small(rng);
+        active[i] = rng() % 8 != 0;
+      }
+      for (int call = 0; call < 3; ++call) {
+        glass::counters() = {};
+        const glass::WVec4 wide = call == 0   ? glass::texture(sampler, uv, active)
+                                  : call == 1 ? glass::texture_lod(sampler, uv, lods, active)
+                                              : glass::texture_grad(sampler, uv, dx, dy, active);
+        const glass::SimulationCounters wide_counts = glass::counters();
+        glass::counters() = {};
+        for (int l = 0; l < glass::kWideLanes; ++l) {
+          if (!glass::lane(active, l)) continue;  // an inactive lane's value is never used
+          const vec2 p = uv.lane(l);
+          const vec4 expected = call == 0   ? glass::texture(sampler, p)
+                                : call == 1 ? glass::texture_lod(sampler, p, glass::lane(lods, l))
+                                            : glass::texture_grad(sampler, p, dx.lane(l), dy.lane(l));
+          ASSERT_TRUE(same_bits(wide.lane(l), expected))
+              << "lane " << l << " of call " << call << " on " << w << "x" << h << ", round " << round << ": "
+              << text(wide.lane(l)) << " against the float path's " << text(expected);
+        }
+        ASSERT_EQ(wide_counts.texture_samples, glass::counters().texture_samples);
+        ASSERT_EQ(wide_counts.texels_fetched, glass::counters().texels_fetched) << "call " << call;
+        if (!spread && s.mag_filter == glass::Filter::linear && s.min_filter == glass::Filter::linear) ++gathered_blocks;
+      }
+    }
+  }
+  EXPECT_GT(gathered_blocks, 1000);  // rounds where the gather applies, not only the fallback
+}

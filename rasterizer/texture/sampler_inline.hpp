@@ -178,21 +178,23 @@ inline BilinearLanes bilinear_lanes(const MipLevel& level, const WVec2& uv, cons
   return b;
 }
 
-// sample_bilinear's blend on the footprint `b` found, channel by channel.
+// sample_bilinear's blend on the footprint `b` found: each lane's four texels read as four
+// 16-byte loads and blended as one Float4 (blend_bilinear, the one template, at Float4: each
+// channel's bits as the float path's), then the 8 results turned into channels.
 inline WVec4 filter_bilinear(const MipLevel& level, const BilinearLanes& b, const WMask& active) {
   counters().texels_fetched += 4 * std::uint64_t(count_lanes(active));
-  const vec4* texels = level.texels.data();
-  const std::size_t w = std::size_t(level.width);
-  WVec4 out;
-  WFloat* channels[4] = {&out.x, &out.y, &out.z, &out.w};
-  for (int c = 0; c < 4; ++c) {
-    const WFloat t0([&](auto l) { return texels[std::size_t(b.index[l])][c]; });
-    const WFloat t1([&](auto l) { return texels[std::size_t(b.index[l]) + 1][c]; });
-    const WFloat t2([&](auto l) { return texels[std::size_t(b.index[l]) + w][c]; });
-    const WFloat t3([&](auto l) { return texels[std::size_t(b.index[l]) + w + 1][c]; });
-    *channels[c] = blend_bilinear(t0, t1, t2, t3, b.fx, b.fy);
+  static_assert(sizeof(vec4) == 4 * sizeof(float), "a texel is 4 floats side by side");
+  const float* texels = &level.texels.data()->x;
+  const std::size_t row = 4 * std::size_t(level.width);
+  alignas(32) float fx[kWideLanes], fy[kWideLanes];
+  store_lanes(b.fx, fx), store_lanes(b.fy, fy);
+  Float4 r[kWideLanes];
+  for (int l = 0; l < kWideLanes; ++l) {
+    const float* t = texels + 4 * std::size_t(b.index[l]);
+    r[l] = blend_bilinear(load_float4(t), load_float4(t + 4), load_float4(t + row), load_float4(t + row + 4), fx[l],
+                          fy[l]);
   }
-  return out;
+  return transpose_lanes(r);
 }
 
 // sample_at_lod in lanes where the filters allow (the header says which); false, having read
