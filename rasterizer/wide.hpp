@@ -9,7 +9,8 @@
 //     extensions, which honour -ffp-contract=off (no FMA) and never approximate a division or
 //     a square root. Weak points, both met here: fixed_size ABIs whose operators GCC 12 can
 //     leave out of line in a large function (process_block is flattened, inline.hpp), and no
-//     gather (texels are read lane by lane).
+//     gather (the sampler reads each lane's texels as 16-byte Float4s and transposes them,
+//     below).
 //   - Google Highway (libhwy-dev 1.0.3): run-time dispatch and gathers, but a new build
 //     dependency, a functional style (Mul(d, a, b)) far from the scalar code a student reads, and
 //     MulAdd/ApproximateReciprocal in its vocabulary that must never be used here.

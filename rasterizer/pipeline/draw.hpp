@@ -170,14 +170,16 @@ void rasterize_and_shade(RenderTarget& target, const Shader& shader, const SetUp
 // small triangle's block of one to three pixels is cheaper one pixel at a time. The same bits
 // either way; only the time differs. Measured at 1 thread, thresholds 1, 2, 3, 4, 6 and 9 (9:
 // every block scalar), ms: Sphere400kPhong 110, 104, 107, 101, 104, 108; SpherePhongTrilinear
-// 108, 99, 99, 98, 105, 135; SphereGouraudTexture 82, 74, 76, 75, 82, 99.
+// 108, 99, 99, 98, 105, 135; SphereGouraudTexture 82, 74, 76, 75, 82, 99 (before quads were packed).
 inline constexpr int kWideMinCovered = 4;
 
-// The same, in 4x2 blocks through the wide path (wide_fragment.hpp): the same pixels, values and counts.
+// The same, in blocks of two quads through the wide path (wide_fragment.hpp): the same pixels,
+// values and counts. A block with one covered quad is paired with the next such (QuadPacker),
+// for a shader with varyings.
 template <class Shader, class V = varyings_of<Shader>>
 void rasterize_and_shade_wide(RenderTarget& target, const Shader& shader, const SetUpTriangle<varying_count<V>>& s,
                               const Rect& rect, const DrawOptions& options, bool depth_test, DrawStats& stats) {
-  rasterize_quads(s.triangle, rect, [&](const QuadBlock& b) GLASS_INLINE_FRAGMENT {
+  auto shade = [&](const QuadBlock& b) GLASS_INLINE_FRAGMENT {
     if (std::popcount(b.covered) >= kWideMinCovered) {
       process_block(target, shader, s.triangle, b, options, depth_test, s.primitive, stats);
       return;
@@ -185,10 +187,22 @@ void rasterize_and_shade_wide(RenderTarget& target, const Shader& shader, const 
     for (std::uint32_t bits = b.covered; bits; bits &= bits - 1) {
       const int lane = std::countr_zero(bits);
       const EdgeValues e{b.edge[0][std::size_t(lane)], b.edge[1][std::size_t(lane)], b.edge[2][std::size_t(lane)]};
-      process_fragment(target, shader, s.triangle, b.x0 + lane % kBlockWidth, b.y0 + lane / kBlockWidth, e, options,
-                       depth_test, s.primitive, stats, nullptr);
+      process_fragment(target, shader, s.triangle, b.x(lane), b.y(lane), e, options, depth_test, s.primitive, stats,
+                       nullptr);
     }
-  });
+  };
+  // Packing pays where a fragment costs something: at 1 thread it took the Phong + trilinear
+  // sphere from 104/101/104 ms to 95/90/93 (with the texel gather) and the normal-mapped one from
+  // 119/113/118 to 103/106/108, but made the flat-colour sphere, whose shader has no varyings
+  // and costs next to nothing a pixel, slower (33.0/32.9/33.4 to 37.5/34.0/36.1): there a
+  // block's fixed cost is all its cost, and the pixels of two lone quads are cheaper one by one.
+  if constexpr (varying_count<V> == 0) {
+    rasterize_quads(s.triangle, rect, shade);
+  } else {
+    QuadPacker<decltype(shade)> packer(shade);
+    rasterize_quads(s.triangle, rect, packer);
+    packer.finish();
+  }
 }
 
 // Whether draw() takes the wide path (DrawOptions::shading says when).

@@ -112,7 +112,7 @@ GLASS_FLATTEN_BLOCK inline void process_block(RenderTarget& target, const Shader
     // for them (store forwarding fails), which perf showed as a fifth of the block's time.
     // Only covered lanes are read: a helper's pixel may be another tile's, another thread's.
     const WFloat stored([&](auto lane) {
-      return (b.covered >> int(lane)) & 1u ? target.depth(b.x0 + int(lane) % 4, b.y0 + int(lane) / 4) : 0.0f;
+      return (b.covered >> int(lane)) & 1u ? target.depth(b.x(int(lane)), b.y(int(lane))) : 0.0f;
     });
     passed &= bits_of(depth_passes(options.depth_compare, depth, stored));
   }
@@ -136,10 +136,10 @@ GLASS_FLATTEN_BLOCK inline void process_block(RenderTarget& target, const Shader
     f.mu_ = varying_weights(t, lambda, options.interpolation, lanes_of(passed));
     interpolate_varyings_into(t, f.mu_, floats);
   }
-  f.block = {b.x0, b.y0};
+  f.quad = b.quad;
   f.active = lanes_of(passed);
-  f.position.x = WFloat([&](auto i) { return float(b.x0 + int(i) % 4) + 0.5f; });
-  f.position.y = WFloat([&](auto i) { return float(b.y0 + int(i) / 4) + 0.5f; });
+  f.position.x = WFloat([&](auto i) { return float(b.x(int(i))) + 0.5f; });
+  f.position.y = WFloat([&](auto i) { return float(b.y(int(i))) + 0.5f; });
   f.depth = depth;
   f.front_facing = t.front_facing;
   f.varyings = detail::wide_from_floats<WV, N>(floats, std::make_index_sequence<detail::count_members<WV>()>{});
@@ -156,7 +156,7 @@ GLASS_FLATTEN_BLOCK inline void process_block(RenderTarget& target, const Shader
   store_lanes(depth, z);
   for (int lane = 0; lane < kBlockLanes; ++lane) {
     if (!((written >> lane) & 1u)) continue;
-    const int x = b.x0 + lane % 4, y = b.y0 + lane / 4;
+    const int x = b.x(lane), y = b.y(lane);
     vec4& o = target.color(x, y);
     o.r = c[0][lane], o.g = c[1][lane], o.b = c[2][lane], o.a = c[3][lane];
     if (depth_test && options.depth_write) target.depth(x, y) = z[lane];

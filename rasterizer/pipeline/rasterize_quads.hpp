@@ -1,8 +1,11 @@
 // Half-space rasterization in 2x2 quads, as a GPU rasterizes: the wide path's rasterizer.
 // The same edge functions, the same top-left rule, the same 8x8 blocks skipped or accepted
-// whole as rasterize_halfspace.hpp; what differs is the unit emitted: a 4x2 block of pixels
-// (two 2x2 quads side by side, aligned to x a multiple of 4 and y a multiple of 2) with a
-// coverage mask, one bit per lane. Lane i is pixel (x0 + i % 4, y0 + i / 4):
+// whole as rasterize_halfspace.hpp; what differs is the unit emitted: a block of 8 lanes, two
+// 2x2 quads, with a coverage mask, one bit per lane. rasterize_quads emits the 4x2 blocks
+// (x a multiple of 4, y of 2), the two quads side by side; QuadPacker then pairs the quads of
+// blocks that cover only one, wherever in the triangle they lie, as a GPU packs a triangle's
+// quads into a warp, so that a small triangle fills the lanes. Lane i is pixel
+// (quad[q].x + i % 2, quad[q].y + i / 4) of quad q = (i / 2) % 2:
 //
 //     lanes 0 1 | 2 3     quad 0 = lanes 0, 1, 4, 5; quad 1 = lanes 2, 3, 6, 7
 //           4 5 | 6 7
@@ -25,10 +28,16 @@ namespace glass {
 inline constexpr int kBlockWidth = 4, kBlockHeight = 2, kBlockLanes = kBlockWidth * kBlockHeight;
 
 struct QuadBlock {
-  int x0 = 0, y0 = 0;                        // the block's top-left pixel: x0 % 4 == 0, y0 % 2 == 0
+  std::array<ivec2, 2> quad;                 // each quad's top-left pixel (x and y even)
   std::uint32_t covered = 0;                 // bit i: lane i's pixel is covered (and inside the rectangle)
   std::array<std::array<std::int64_t, kBlockLanes>, 3> edge;  // edge[i][lane]: E_i at each lane's centre, helpers too
+
+  int x(int lane) const { return quad[std::size_t((lane >> 1) & 1)].x + (lane & 1); }
+  int y(int lane) const { return quad[std::size_t((lane >> 1) & 1)].y + (lane >> 2); }
 };
+
+// The lanes of quad 0 and of quad 1.
+inline constexpr std::uint32_t kQuadLanes[2] = {0x33u, 0xccu};
 
 // The lanes of the block at (qx, qy) inside [x0, x1) x [y0, y1).
 inline std::uint32_t rect_lanes(int qx, int qy, int x0, int x1, int y0, int y1) {
@@ -75,7 +84,7 @@ void rasterize_quads(const Triangle<N>& t, const Rect& rect, Emit&& emit) {
       if (outside) continue;
       for (int qy = align(y0, kBlockHeight); qy < y1; qy += kBlockHeight) {
         for (int qx = align(x0, kBlockWidth); qx < x1; qx += kBlockWidth) {
-          block.x0 = qx, block.y0 = qy;
+          block.quad = {ivec2(qx, qy), ivec2(qx + 2, qy)};
           std::uint32_t covered = inside ? 0xffu : 0u;
           for (int i = 0; i < 3; ++i) {
             const std::int64_t first = origin[i] + (qx - ox) * step_x[i] + (qy - oy) * step_y[i];
@@ -95,5 +104,46 @@ void rasterize_quads(const Triangle<N>& t, const Rect& rect, Emit&& emit) {
     }
   }
 }
+
+// Pairs lone quads: a block with both quads covered goes to shade(block) as it is; one with a
+// single covered quad waits for the next such block, and the two quads go as one block. finish()
+// sends the last lone quad, if any, on its own. The pixels, their edge values and their count are
+// the blocks' (each quad's lanes move with their edge values); only the grouping differs.
+template <class Shade>
+class QuadPacker {
+ public:
+  explicit QuadPacker(Shade& shade) : shade_(shade) {}
+  void operator()(const QuadBlock& b) {
+    const bool first = (b.covered & kQuadLanes[0]) != 0, second = (b.covered & kQuadLanes[1]) != 0;
+    if (first && second) {
+      shade_(b);
+      return;
+    }
+    move_quad(b, first ? 0 : 1, waiting_ ? 1 : 0);
+    if (waiting_) shade_(pending_);
+    waiting_ = !waiting_;
+  }
+  void finish() {
+    if (waiting_) shade_(pending_);
+    waiting_ = false;
+  }
+
+ private:
+  // Quad `from` of b into pending_'s quad `to`: its origin, coverage and lanes' edge values. Into
+  // quad 0, it also fills quad 1 as uncovered helpers, so that a quad shaded alone has no stale lanes.
+  void move_quad(const QuadBlock& b, int from, int to) {
+    const std::uint32_t covered = (b.covered & kQuadLanes[from]) >> (2 * from);  // as quad 0's lanes
+    for (int q = to; q < 2; ++q) {
+      pending_.quad[std::size_t(q)] = b.quad[std::size_t(from)];
+      for (int i = 0; i < 3; ++i)
+        for (const int lane : {0, 1, 4, 5})
+          pending_.edge[std::size_t(i)][std::size_t(lane + 2 * q)] = b.edge[std::size_t(i)][std::size_t(lane + 2 * from)];
+    }
+    pending_.covered = to == 0 ? covered : pending_.covered | covered << 2;
+  }
+  Shade& shade_;
+  QuadBlock pending_;
+  bool waiting_ = false;
+};
 
 }  // namespace glass

@@ -19,6 +19,7 @@
 // glass::wide_scalar_difference (wide_check.hpp) says where a shader's two paths disagree.
 #pragma once
 
+#include <array>
 #include <bit>
 #include <concepts>
 #include <cstdint>
@@ -45,13 +46,15 @@ struct WideColor {
 };
 inline WideColor discard_where(const WMask& discarded, const WVec4& colour) { return {colour, discarded}; }
 
-// What a wide fragment() receives: 8 lanes of one triangle, lane i = pixel
-// (block.x + i % 4, block.y + i / 4). Lanes outside `active` (not covered, or failed the
-// depth test) hold values interpolated all the same and are never written.
+// What a wide fragment() receives: 8 lanes of one triangle, two 2x2 quads, lane i = pixel
+// pixel(i) = (quad[q].x + i % 2, quad[q].y + i / 4) of quad q = (i / 2) % 2 (rasterize_quads.hpp:
+// side by side, or two quads of the triangle from anywhere). Lanes outside `active` (not
+// covered, or failed the depth test) hold values interpolated all the same and are never written.
 template <class V, class WV>
 struct WideFragment {
   using Lane = WFloat;  // the lane type of a fragment() written once (shader.hpp)
-  ivec2 block;        // the block's top-left pixel
+  std::array<ivec2, 2> quad;  // each quad's top-left pixel
+  ivec2 pixel(int lane) const { return quad[std::size_t((lane >> 1) & 1)] + ivec2(lane & 1, lane >> 2); }
   WMask active;       // the lanes whose colour is written, unless discarded
   WVec2 position;     // pixel centres, pixel + 0.5 (gl_FragCoord.xy, y down)
   WFloat depth;       // window depth in [0, 1]
@@ -169,7 +172,8 @@ WV WideFragment<V, WV>::quad_derivative(int axis, const WMask& lanes) const {
   if (any_of(odd)) [[unlikely]]
     for (int lane = 0; lane < kWideLanes; ++lane)
       if (odd[std::size_t(lane)]) {
-        const Floats<N> d = quad_derivatives(t, block.x + lane % 4, block.y + lane / 4, mode_, axis);
+        const ivec2 p = pixel(lane);
+        const Floats<N> d = quad_derivatives(t, p.x, p.y, mode_, axis);
         for (int k = 0; k < N; ++k) out[std::size_t(k)][std::size_t(lane)] = d[std::size_t(k)];
       }
   return make(out);

@@ -6,7 +6,8 @@
 // texture_lod() and texture_grad() take uv as a glm::vec2 (one fragment) or a WVec2 (8 lanes,
 // with the mask of lanes to read), and the arithmetic they share (the wrap's reduction, the
 // level of detail, its clamp, the bilinear and trilinear blends) is one template each. In lanes
-// the texels of the common filters are gathered lane by lane and blended together: bilinear at
+// the texels of the common filters are gathered (each lane's four as 16-byte loads, blended as a
+// Float4 and transposed into channels, filter_bilinear): bilinear at
 // one level, and trilinear where every active lane reads the same two levels, when every lane's
 // four texels lie inside the level. Anything else (nearest filters, mixed magnification and
 // minification in one block, lanes on different levels, footprints over the edge, anisotropy)
