@@ -318,14 +318,14 @@ inline Float4 load_float4(const float* p) {
 namespace detail {
 using Float8 = float __attribute__((vector_size(32)));
 // GCC before 12 has no __builtin_shufflevector (GCC's own __builtin_shuffle takes the indices
-// as a vector; clang has only the former).
+// as a vector and cannot join two vectors into a longer one; clang has only the former).
 #if defined(__clang__) || __GNUC__ >= 12
+#define GLASS_SHUFFLE_VECTOR 1
 #define GLASS_SHUFFLE(a, b, ...) __builtin_shufflevector(a, b, __VA_ARGS__)
 #else
+#define GLASS_SHUFFLE_VECTOR 0
 using Index4 = std::int32_t __attribute__((vector_size(16)));
-using Index8 = std::int32_t __attribute__((vector_size(32)));
-#define GLASS_SHUFFLE(a, b, ...)                                                       \
-  __builtin_shuffle(a, b, std::conditional_t<sizeof(a) == 16, Index4, Index8>{__VA_ARGS__})
+#define GLASS_SHUFFLE(a, b, ...) __builtin_shuffle(a, b, Index4{__VA_ARGS__})
 #endif
 // The two halves' channel c (lanes 0-3 from r, 4-7 from r + 4) as 8 floats.
 inline void transpose_half(const Float4* r, Float4 (&channel)[4]) {
@@ -336,11 +336,17 @@ inline void transpose_half(const Float4* r, Float4 (&channel)[4]) {
 }
 inline WFloat join_halves(const Float4& a, const Float4& b) {
   alignas(32) float lanes[kWideLanes];
+#if GLASS_SHUFFLE_VECTOR  // one 32-byte store, which the 32-byte load can take from the store buffer
   const Float8 v = GLASS_SHUFFLE(a, b, 0, 1, 2, 3, 4, 5, 6, 7);
   std::memcpy(lanes, &v, sizeof v);
+#else
+  std::memcpy(lanes, &a, sizeof a);
+  std::memcpy(lanes + 4, &b, sizeof b);
+#endif
   return load_lanes(lanes);
 }
 #undef GLASS_SHUFFLE
+#undef GLASS_SHUFFLE_VECTOR
 }  // namespace detail
 // r[l] is lane l's (x, y, z, w): the result's x holds every lane's x, and so on. Moves only.
 inline WVec4 transpose_lanes(const Float4 (&r)[kWideLanes]) {
