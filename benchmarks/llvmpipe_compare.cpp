@@ -2,7 +2,7 @@
 //
 //   build/release/benchmarks/llvmpipe_compare [--scene NAME]... [--frames N] [--warmup N]
 //                                             [--threads 1,2] [--size WxH] [--out DIR]
-//                                             [--gl-color both|rgba32f|srgb8] [--gl-lod implicit|exact]
+//                                             [--color both|rgba32f|srgb8] [--gl-lod implicit|exact]
 //
 // For each scene and thread count T it times `warmup` unmeasured frames, then `frames` measured
 // ones: Glass = clear + draw with DrawOptions::threads = T; llvmpipe = glClear + glDrawElements +
@@ -12,11 +12,15 @@
 // creates its own EGL display; the child hands its time and image back through shared memory.
 // The images are compared as Glass saves them, 8-bit sRGB (PSNR, and the share of pixels whose
 // largest channel difference exceeds 1 and 8 levels). It prints; it never fails for speed.
-// llvmpipe is timed with both colour buffers in the same run (--gl-color both, the default):
-// RGBA32F, the linear floats a Glass RenderTarget holds, and SRGB8_ALPHA8 (encoded on write, as
-// a window's), its 8-bit path and the one a user of llvmpipe gets by default, faster on most
-// scenes. The ratio is taken against the faster of the two for each scene and thread count:
-// llvmpipe at its best. --gl-color rgba32f or srgb8 times one of them only. --gl-lod exact makes the textured
+// Each colour format is timed in the same run (--color both, the default), Glass and llvmpipe
+// alike, each Glass target against its llvmpipe twin: RGBA32F, linear floats (16 bytes a pixel;
+// Glass's default ColorFormat::rgba32f, llvmpipe's GL_RGBA32F renderbuffer), and SRGB8_ALPHA8,
+// 8-bit sRGB encoded on write (4 bytes a pixel; Glass's ColorFormat::srgb8_alpha8, llvmpipe's
+// GL_SRGB8_ALPHA8 with GL_FRAMEBUFFER_SRGB, its fast path and the one a window gets). A row a
+// scene and format: ratio = Glass / its twin; best = Glass's faster format / llvmpipe's faster
+// format (each at its best). --color rgba32f or srgb8 times one of them only (--gl-color is the
+// same option, its older name). The scalar path is timed at one thread on each format (scalar@1,
+// and wide x = scalar@1 / Glass@1). --gl-lod exact makes the textured
 // shaders pass Glass's level of detail to textureLod (gl_renderer.hpp's GlLod), to show that the
 // remaining difference in those scenes is llvmpipe's approximate log2.
 // Exit status 1 only on an error (no EGL / llvmpipe: the message names the missing packages).
@@ -59,9 +63,14 @@ const char* color_name(glass::bench::GlColorBuffer c) {
   return c == glass::bench::GlColorBuffer::rgba32f ? "RGBA32F" : "SRGB8_ALPHA8";
 }
 
+// Glass's twin of llvmpipe's colour buffer.
+glass::ColorFormat glass_format(glass::bench::GlColorBuffer c) {
+  return c == glass::bench::GlColorBuffer::rgba32f ? glass::ColorFormat::rgba32f : glass::ColorFormat::srgb8_alpha8;
+}
+
 void usage(std::ostream& o) {
   o << "usage: llvmpipe_compare [--scene NAME]... [--frames N] [--warmup N] [--threads 1,2] [--size WxH] [--out DIR]\n"
-       "                        [--gl-color both|rgba32f|srgb8] [--gl-lod implicit|exact]\n"
+       "                        [--color both|rgba32f|srgb8] [--gl-lod implicit|exact]\n"
        "  scenes:";
   for (const std::string& n : glass::bench::standard_scene_names()) o << " " << n;
   o << "\n";
@@ -91,12 +100,12 @@ Options parse(int argc, char** argv) {
     else if (a == "--frames") o.frames = std::max(1, to_int(value(), "--frames"));
     else if (a == "--warmup") o.warmup = to_int(value(), "--warmup");
     else if (a == "--out") o.out = value();
-    else if (a == "--gl-color") {
+    else if (a == "--color" || a == "--gl-color") {
       const std::string v = value();
       if (v == "rgba32f") o.colors = {glass::bench::GlColorBuffer::rgba32f};
       else if (v == "srgb8") o.colors = {glass::bench::GlColorBuffer::srgb8};
       else if (v == "both") o.colors = {glass::bench::GlColorBuffer::rgba32f, glass::bench::GlColorBuffer::srgb8};
-      else throw glass::Error("llvmpipe_compare: --gl-color '" + v + "' is not both, rgba32f or srgb8");
+      else throw glass::Error("llvmpipe_compare: " + a + " '" + v + "' is not both, rgba32f or srgb8");
     } else if (a == "--gl-lod") {
       const std::string v = value();
       if (v == "implicit") o.gl.lod = glass::bench::GlLod::implicit;
@@ -245,68 +254,81 @@ int main(int argc, char** argv) {
                   << "\n";
         if (gl[0][0].renderer.find("llvmpipe") == std::string::npos)
           std::cout << "warning: the renderer is not llvmpipe; set GALLIUM_DRIVER=llvmpipe\n";
-        std::string h = "scene" + std::string(name_width - 5, ' ') + pad("triangles", 10);
+        std::string h = "scene" + std::string(name_width - 5, ' ') + pad("format", 13) + pad("triangles", 10);
         for (int t : o.threads) h += pad("Glass@" + std::to_string(t), 9);
-        for (glass::bench::GlColorBuffer color : o.colors)
-          for (int t : o.threads)
-            h += pad((color == glass::bench::GlColorBuffer::rgba32f ? "lp32f@" : "lp8@") + std::to_string(t), 9);
+        for (int t : o.threads) h += pad("lp@" + std::to_string(t), 9);
         for (int t : o.threads) h += pad("ratio@" + std::to_string(t), 9);
+        if (o.colors.size() > 1)
+          for (int t : o.threads) h += pad("best@" + std::to_string(t), 9);
         h += pad("scalar@1", 9) + pad("wide x", 7);
         h += pad("PSNR dB", 9) + pad(">1 lvl", 9) + pad(">8 lvl", 9);
         std::cout << h << "\n" << std::string(h.size(), '-') << "\n";
         header_printed = true;
       }
 
-      glass::RenderTarget target(scene.width, scene.height);
-      std::vector<double> glass_ms;
-      glass::Image glass_image;
-      bool glass_deterministic = true;
-      for (std::size_t k = 0; k < o.threads.size(); ++k) {
-        glass_ms.push_back(time_glass(scene, target, o.threads[k], o));
-        if (k == 0) glass_image = target.image();
-        else glass_deterministic = glass_deterministic && target.image().pixels == glass_image.pixels;
+      // Glass on each format, as llvmpipe: glass_ms[format][thread count].
+      std::vector<std::vector<double>> glass_ms(o.colors.size());
+      std::vector<glass::Image> glass_images(o.colors.size());
+      std::vector<double> scalar_ms(o.colors.size());
+      std::vector<bool> deterministic(o.colors.size(), true);
+      for (std::size_t c = 0; c < o.colors.size(); ++c) {
+        glass::RenderTarget target(scene.width, scene.height, {.color_format = glass_format(o.colors[c])});
+        for (std::size_t k = 0; k < o.threads.size(); ++k) {
+          glass_ms[c].push_back(time_glass(scene, target, o.threads[k], o));
+          if (k == 0) glass_images[c] = target.read_image();
+          else deterministic[c] = deterministic[c] && target.read_image().pixels == glass_images[c].pixels;
+        }
+        // The scalar path at one thread, and how many times faster the wide path is there.
+        scalar_ms[c] = time_glass(scene, target, 1, o, glass::ShadingPath::scalar);
+        deterministic[c] = deterministic[c] && target.read_image().pixels == glass_images[c].pixels;
       }
-      const glass::bench::Agreement a = glass::bench::compare_images(glass_image, gl[0][0].image);
-
-      std::string row = name + std::string(name_width > name.size() ? name_width - name.size() : 1, ' ') +
-                        pad(std::to_string(scene.triangles()), 10);
-      for (double ms : glass_ms) row += pad(fixed(ms, 2), 9);
-      for (const std::vector<GlRun>& runs : gl)
-        for (const GlRun& g : runs) row += pad(fixed(g.ms, 2), 9);
-      for (std::size_t k = 0; k < o.threads.size(); ++k) {
-        double best = gl[0][k].ms;
-        for (const std::vector<GlRun>& runs : gl) best = std::min(best, runs[k].ms);
-        row += pad(fixed(glass_ms[k] / best, 2), 9);
-      }
-      // The scalar path at one thread, and how many times faster the wide path is there.
-      const double scalar_ms = time_glass(scene, target, 1, o, glass::ShadingPath::scalar);
-      glass_deterministic = glass_deterministic && target.image().pixels == glass_image.pixels;
       const auto one = std::find(o.threads.begin(), o.threads.end(), 1);
-      row += pad(fixed(scalar_ms, 2), 9) +
-             pad(one == o.threads.end() ? "-" : fixed(scalar_ms / glass_ms[std::size_t(one - o.threads.begin())], 2), 7);
-      row += pad(std::isinf(a.psnr_db) ? "inf" : fixed(a.psnr_db, 1), 9);
-      row += pad(fixed(100 * a.share_over_1, 2) + "%", 9) + pad(fixed(100 * a.share_over_8, 2) + "%", 9);
-      if (!glass_deterministic) row += "  (Glass's image differs between thread counts!)";
-      std::cout << row << std::endl;
+      for (std::size_t c = 0; c < o.colors.size(); ++c) {
+        const glass::bench::Agreement a = glass::bench::compare_images(glass_images[c], gl[c][0].image);
+        std::string row = (c == 0 ? name : std::string()) ;
+        row += std::string(name_width > row.size() ? name_width - row.size() : 1, ' ') +
+               pad(glass::color_format_name(glass_format(o.colors[c])), 13) + pad(std::to_string(scene.triangles()), 10);
+        for (double ms : glass_ms[c]) row += pad(fixed(ms, 2), 9);
+        for (const GlRun& g : gl[c]) row += pad(fixed(g.ms, 2), 9);
+        for (std::size_t k = 0; k < o.threads.size(); ++k) row += pad(fixed(glass_ms[c][k] / gl[c][k].ms, 2), 9);
+        if (o.colors.size() > 1)
+          for (std::size_t k = 0; k < o.threads.size(); ++k) {
+            double glass_best = glass_ms[0][k], gl_best = gl[0][k].ms;
+            for (std::size_t f = 0; f < o.colors.size(); ++f)
+              glass_best = std::min(glass_best, glass_ms[f][k]), gl_best = std::min(gl_best, gl[f][k].ms);
+            row += pad(c == 0 ? fixed(glass_best / gl_best, 2) : "", 9);
+          }
+        row += pad(fixed(scalar_ms[c], 2), 9) +
+               pad(one == o.threads.end() ? "-" : fixed(scalar_ms[c] / glass_ms[c][std::size_t(one - o.threads.begin())], 2), 7);
+        row += pad(std::isinf(a.psnr_db) ? "inf" : fixed(a.psnr_db, 1), 9);
+        row += pad(fixed(100 * a.share_over_1, 2) + "%", 9) + pad(fixed(100 * a.share_over_8, 2) + "%", 9);
+        if (!deterministic[c]) row += "  (Glass's image differs between thread counts or paths!)";
+        std::cout << row << std::endl;
 
-      if (!o.out.empty()) {
-        const std::filesystem::path dir(o.out);
-        glass::save_image(dir / (name + "_glass.png"), glass_image);
-        glass::save_image(dir / (name + "_llvmpipe.png"), gl[0][0].image);
-        glass::save_image(dir / (name + "_diff.png"), glass::bench::difference_image(glass_image, gl[0][0].image));
+        if (!o.out.empty()) {
+          const std::filesystem::path dir(o.out);
+          const std::string f = glass::color_format_name(glass_format(o.colors[c]));
+          glass::save_image(dir / (name + "_" + f + "_glass.png"), glass_images[c]);
+          glass::save_image(dir / (name + "_" + f + "_llvmpipe.png"), gl[c][0].image);
+          glass::save_image(dir / (name + "_" + f + "_diff.png"),
+                            glass::bench::difference_image(glass_images[c], gl[c][0].image));
+        }
       }
     }
-    std::cout << "Glass@T = the wide path (DrawOptions::shading = wide; the scalar path for a shader without a wide\n"
-                 "fragment()); scalar@1 = the scalar path at one thread; wide x = scalar@1 / Glass@1.\n"
-                 "ratio = Glass ms / llvmpipe ms at the same thread count, llvmpipe's faster colour buffer (below 1:\n"
-                 "Glass is faster). Agreement over 8-bit sRGB RGB of the first thread count's images (llvmpipe's first\n"
-                 "colour buffer); >N lvl = share of pixels whose largest channel difference exceeds N levels.\n";
+    std::cout << "format: Glass's RenderTarget ColorFormat and llvmpipe's twin colour buffer (rgba32f: GL_RGBA32F;\n"
+                 "srgb8_alpha8: GL_SRGB8_ALPHA8). Glass@T = the wide path (DrawOptions::shading = wide; the scalar path\n"
+                 "for a shader without a wide fragment()); lp@T = llvmpipe at LP_NUM_THREADS = T; scalar@1 = Glass's\n"
+                 "scalar path at one thread; wide x = scalar@1 / Glass@1. ratio = Glass ms / llvmpipe ms, the same\n"
+                 "format and thread count (below 1: Glass is faster); best = Glass's faster format / llvmpipe's faster\n"
+                 "format. Agreement over 8-bit sRGB RGB of the first thread count's images, format against format;\n"
+                 ">N lvl = share of pixels whose largest channel difference exceeds N levels.\n";
     rusage self{}, children{};
     getrusage(RUSAGE_SELF, &self);
     getrusage(RUSAGE_CHILDREN, &children);
     std::cout << "peak resident memory: Glass (this process, all scenes) " << self.ru_maxrss / 1024
               << " MiB; the largest llvmpipe child " << children.ru_maxrss / 1024 << " MiB\n";
-    if (!o.out.empty()) std::cout << "images: " << o.out << "/<scene>_{glass,llvmpipe,diff}.png (diff = 4 x |difference|)\n";
+    if (!o.out.empty())
+      std::cout << "images: " << o.out << "/<scene>_<format>_{glass,llvmpipe,diff}.png (diff = 4 x |difference|)\n";
     return 0;
   } catch (const std::exception& e) {
     std::cerr << e.what() << "\n";

@@ -52,39 +52,17 @@ float linear_to_srgb(float c) {
   return c <= 0.0031308f ? c * 12.92f : float(1.055 * std::pow(double(c), 1.0 / 2.4) - 0.055);
 }
 
-std::uint8_t encode_unorm8(float v) {
-  if (!(v > 0)) return 0;  // also NaN
-  if (v >= 1) return 255;
-  return std::uint8_t(std::lround(v * 255.0f));
-}
-
 std::uint8_t encode_srgb8(float linear) {
   if (!(linear > 0)) return 0;
   return encode_unorm8(linear_to_srgb(std::min(linear, 1.0f)));
 }
 
-namespace {
-
-// encode_srgb8 as two tables. threshold[k]: the smallest float that encodes to k + 1 (k = 0 to 254;
-// threshold[255] = infinity). Positive floats order as their bit patterns, so each is a bisection
-// over bits between 0 (encodes to 0) and 1 (to 255). first[b]: the byte of the smallest float of
-// bucket b, the floats whose bits >> kBucketShift are b. A bucket of [0, 1) spans at most 2^-9
-// (near 1), narrower than any step (the narrowest, near 0, is 1 / (255 × 12.92) = 3e-4), so at
-// most one threshold falls inside it: the byte is first[b], or first[b] + 1 from that threshold on.
-constexpr int kBucketShift = 15;
-constexpr std::uint32_t kOneBits = 0x3F800000u;  // 1.0f
-constexpr std::size_t kBuckets = (kOneBits >> kBucketShift) + 1;
-
-struct Srgb8Tables {
-  std::array<float, 256> threshold{};
-  std::array<std::uint8_t, kBuckets> first{};
-};
-
 const Srgb8Tables& srgb8_tables() {
-  static const Srgb8Tables tables = [] {
-    Srgb8Tables t;
+  using T = Srgb8Tables;
+  static const T tables = [] {
+    T t;
     for (int k = 1; k <= 255; ++k) {
-      std::uint32_t below = 0, at = kOneBits;  // encode(below) < k <= encode(at)
+      std::uint32_t below = 0, at = T::kOneBits;  // encode(below) < k <= encode(at)
       while (at - below > 1) {
         const std::uint32_t mid = below + (at - below) / 2;
         (encode_srgb8(std::bit_cast<float>(mid)) >= k ? at : below) = mid;
@@ -93,27 +71,53 @@ const Srgb8Tables& srgb8_tables() {
     }
     t.threshold[255] = std::numeric_limits<float>::infinity();
     std::size_t k = 0;  // thresholds at or below the bucket's first float
-    for (std::size_t b = 0; b < kBuckets; ++b) {
-      const float lowest = std::bit_cast<float>(std::uint32_t(b << kBucketShift));
+    for (std::size_t b = 0; b < T::kBuckets; ++b) {
+      const float lowest = std::bit_cast<float>(std::uint32_t(b << T::kBucketShift));
       while (k < 255 && t.threshold[k] <= lowest) ++k;
       t.first[b] = std::uint8_t(k);
-      const float highest = std::bit_cast<float>(std::uint32_t(((b + 1) << kBucketShift) - 1));
+      const float highest = std::bit_cast<float>(std::uint32_t(((b + 1) << T::kBucketShift) - 1));
       if (k + 1 < 255 && t.threshold[k + 1] <= highest)  // two steps in one bucket: the premise broke
-        throw Error("encode_srgb8_table: two sRGB steps in one bucket; kBucketShift is too large");
+        throw Error("srgb8_tables: two sRGB steps in one bucket; kBucketShift is too large");
     }
+    for (int c = 0; c < 256; ++c) t.decode[std::size_t(c)] = srgb_to_linear(float(c) / 255.0f);
     return t;
   }();
   return tables;
 }
 
-}  // namespace
+std::uint8_t encode_srgb8_table(float linear) { return srgb8_tables().encode(linear); }
 
-std::uint8_t encode_srgb8_table(float linear) {
-  if (!(linear > 0)) return 0;  // also NaN
-  if (linear >= 1) return 255;
+Srgb8Image::Srgb8Image(int w, int h) : width(w), height(h) {
+  if (const std::string why = size_problem(w, h); !why.empty())
+    throw Error("image size " + size_text(w, h) + " is " + why);
+  bytes.assign(std::size_t(w) * std::size_t(h) * 4, 0);
+}
+
+vec4 Srgb8Image::color(int x, int y) const {
+  const std::uint8_t* p = at(x, y);
   const Srgb8Tables& t = srgb8_tables();
-  const std::uint8_t k = t.first[std::bit_cast<std::uint32_t>(linear) >> kBucketShift];
-  return std::uint8_t(k + (linear >= t.threshold[k]));
+  return vec4(t.decode[p[0]], t.decode[p[1]], t.decode[p[2]], float(p[3]) / 255.0f);
+}
+
+Image decode_srgb8_image(const Srgb8Image& image) {
+  Image out(image.width, image.height);
+  const Srgb8Tables& t = srgb8_tables();
+  for (std::size_t i = 0; i < out.pixels.size(); ++i) {
+    const std::uint8_t* p = &image.bytes[4 * i];
+    out.pixels[i] = vec4(t.decode[p[0]], t.decode[p[1]], t.decode[p[2]], float(p[3]) / 255.0f);
+  }
+  return out;
+}
+
+Srgb8Image encode_srgb8_image(const Image& image) {
+  Srgb8Image out(image.width, image.height);
+  const Srgb8Tables& t = srgb8_tables();
+  for (std::size_t i = 0; i < image.pixels.size(); ++i) {
+    const vec4& c = image.pixels[i];
+    std::uint8_t* p = &out.bytes[4 * i];
+    p[0] = t.encode(c.r), p[1] = t.encode(c.g), p[2] = t.encode(c.b), p[3] = encode_unorm8(c.a);
+  }
+  return out;
 }
 
 namespace {
@@ -173,38 +177,36 @@ Image load_image(const std::filesystem::path& path, ColorRole role) {
   return image;
 }
 
-void save_image(const std::filesystem::path& path, const Image& image, ColorRole role) {
-  // Image is a plain struct: its members may disagree, and OpenImageIO would read past the pixels.
-  if (const std::string why = size_problem(image.width, image.height); !why.empty())
-    throw Error("cannot save image " + quoted(path) + ": its size " + size_text(image.width, image.height) + " is " +
-                why);
-  if (image.pixels.size() != std::size_t(image.width) * std::size_t(image.height))
-    throw Error("cannot save image " + quoted(path) + ": it is " + std::to_string(image.width) + "x" +
-                std::to_string(image.height) + " but has " + std::to_string(image.pixels.size()) + " pixels");
+namespace {
+
+// "" for an image whose members agree and whose size is within the limits; otherwise why not.
+// (Image and Srgb8Image are plain structs: their members may disagree, and OpenImageIO would
+// read past the pixels.)
+std::string save_size_problem(int width, int height, std::size_t values, std::size_t per_pixel, const char* what) {
+  if (const std::string why = size_problem(width, height); !why.empty())
+    return "its size " + size_text(width, height) + " is " + why;
+  if (values != std::size_t(width) * std::size_t(height) * per_pixel)
+    return "it is " + size_text(width, height) + " but has " + std::to_string(values) + " " + what;
+  return "";
+}
+
+// By extension: true for the 8-bit formats, false for the float ones; glass::Error for others.
+bool is_eight_bit_file(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  bool eight_bit;
-  if (ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".tga" || ext == ".bmp")
-    eight_bit = true;
-  else if (ext == ".exr" || ext == ".tif" || ext == ".tiff")
-    eight_bit = false;
-  else
-    throw Error("cannot save image " + quoted(path) + ": unknown extension '" + ext +
-                "' (use .png, .jpg, .tga, .bmp for 8-bit sRGB, .exr, .tif for linear float)");
+  if (ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".tga" || ext == ".bmp") return true;
+  if (ext == ".exr" || ext == ".tif" || ext == ".tiff") return false;
+  throw Error("cannot save image " + quoted(path) + ": unknown extension '" + ext +
+              "' (use .png, .jpg, .tga, .bmp for 8-bit sRGB, .exr, .tif for linear float)");
+}
 
-  const std::size_t n = image.pixels.size();
-  std::vector<std::uint8_t> bytes;
-  if (eight_bit) {
-    bytes.resize(n * 4);
-    const auto encode = role == ColorRole::color ? encode_srgb8_table : encode_unorm8;
-    for (std::size_t i = 0; i < n; ++i) {
-      const vec4& c = image.pixels[i];
-      bytes[4 * i + 0] = encode(c.r), bytes[4 * i + 1] = encode(c.g), bytes[4 * i + 2] = encode(c.b);
-      bytes[4 * i + 3] = encode_unorm8(c.a);
-    }
-  }
-  OIIO::ImageSpec spec(image.width, image.height, 4, eight_bit ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
-  spec.attribute("oiio:ColorSpace", eight_bit && role == ColorRole::color ? "sRGB" : "Linear");
+// Writes width × height RGBA pixels, `bytes` (8-bit, sRGB-encoded when `srgb`) or `floats`
+// (linear), through a temporary file renamed into place.
+void write_pixels(const std::filesystem::path& path, int width, int height, const std::uint8_t* bytes, bool srgb,
+                  const vec4* floats) {
+  const bool eight_bit = bytes != nullptr;
+  OIIO::ImageSpec spec(width, height, 4, eight_bit ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
+  spec.attribute("oiio:ColorSpace", eight_bit && srgb ? "sRGB" : "Linear");
   spec.attribute("oiio:UnassociatedAlpha", 1);  // the pixels are straight alpha: store them as they are
 
   // Where it goes, checked first so the message says why in plain words.
@@ -246,13 +248,38 @@ void save_image(const std::filesystem::path& path, const Image& image, ColorRole
     auto out = OIIO::ImageOutput::create(tmp.string());
     if (!out) fail(OIIO::geterror());
     if (!out->open(tmp.string(), spec)) fail(out->geterror());
-    const bool wrote = eight_bit ? out->write_image(OIIO::TypeDesc::UINT8, bytes.data())
-                                 : out->write_image(OIIO::TypeDesc::FLOAT, image.pixels.data());
+    const bool wrote = eight_bit ? out->write_image(OIIO::TypeDesc::UINT8, bytes)
+                                 : out->write_image(OIIO::TypeDesc::FLOAT, floats);
     if (!wrote) fail(out->geterror());
     if (!out->close()) fail(out->geterror());
   }
   std::filesystem::rename(tmp, path, ec);
   if (ec) fail(ec.message());
+}
+
+}  // namespace
+
+void save_image(const std::filesystem::path& path, const Image& image, ColorRole role) {
+  if (const std::string why = save_size_problem(image.width, image.height, image.pixels.size(), 1, "pixels"); !why.empty())
+    throw Error("cannot save image " + quoted(path) + ": " + why);
+  if (!is_eight_bit_file(path)) return write_pixels(path, image.width, image.height, nullptr, false, image.pixels.data());
+  const std::size_t n = image.pixels.size();
+  std::vector<std::uint8_t> bytes(n * 4);
+  const auto encode = role == ColorRole::color ? encode_srgb8_table : encode_unorm8;
+  for (std::size_t i = 0; i < n; ++i) {
+    const vec4& c = image.pixels[i];
+    bytes[4 * i + 0] = encode(c.r), bytes[4 * i + 1] = encode(c.g), bytes[4 * i + 2] = encode(c.b);
+    bytes[4 * i + 3] = encode_unorm8(c.a);
+  }
+  write_pixels(path, image.width, image.height, bytes.data(), role == ColorRole::color, nullptr);
+}
+
+void save_image(const std::filesystem::path& path, const Srgb8Image& image) {
+  if (const std::string why = save_size_problem(image.width, image.height, image.bytes.size(), 4, "bytes"); !why.empty())
+    throw Error("cannot save image " + quoted(path) + ": " + why);
+  if (is_eight_bit_file(path)) return write_pixels(path, image.width, image.height, image.bytes.data(), true, nullptr);
+  const Image decoded = decode_srgb8_image(image);
+  write_pixels(path, image.width, image.height, nullptr, false, decoded.pixels.data());
 }
 
 }  // namespace glass

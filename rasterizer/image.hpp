@@ -7,6 +7,8 @@
 // (the render target, textures, the normal-map baker, the scene), so none includes a room above it.
 #pragma once
 
+#include <array>
+#include <bit>
 #include <cstdint>
 #include <filesystem>
 #include <vector>
@@ -43,14 +45,67 @@ inline constexpr long long kMaxImageTexels = 1LL << 28;  // width × height
 float srgb_to_linear(float c);
 float linear_to_srgb(float c);
 std::uint8_t encode_srgb8(float linear);  // clamp to [0, 1], encode, round to nearest; NaN → 0
-// encode_srgb8's bits by tables instead of a pow: the smallest float that encodes to each byte
-// (found once from encode_srgb8 itself), and the byte at the start of each bucket of 2^15
-// consecutive floats; one load and one comparison. Equal to encode_srgb8 for every float
-// because encode_srgb8 never decreases: image_test's DISABLED_ exhaustive test checks every
-// float of [0, 1] (12 s, by hand); the suite checks each step's edges. save_image and glass
-// view's window encode with it.
+// encode_srgb8's bits by tables instead of a pow (Srgb8Tables below). save_image, glass view's
+// window and an 8-bit RenderTarget's writes encode with it.
 std::uint8_t encode_srgb8_table(float linear);
-std::uint8_t encode_unorm8(float value);  // clamp to [0, 1], round to nearest; NaN → 0 (alpha)
+
+// Clamp to [0, 1], round v·255 to nearest (halves up); NaN → 0 (alpha). In integer steps, no
+// lround: the float product x = v·255 and its whole part i are exact, and so is x − i, so
+// i + (x − i >= 0.5) is lround(x) for every float (image_test checks each step's edges).
+inline std::uint8_t encode_unorm8(float v) {
+  if (!(v > 0)) return 0;  // also NaN
+  if (v >= 1) return 255;
+  const float x = v * 255.0f;
+  const int i = int(x);
+  return std::uint8_t(i + (x - float(i) >= 0.5f));
+}
+
+// encode_srgb8 and its inverse as tables, built once (on first use, thread-safe):
+// threshold[k], the smallest float that encodes to k + 1 (found by bisection from encode_srgb8
+// itself; threshold[255] = infinity), and first[b], the byte of the smallest float of bucket b,
+// the floats whose bits >> kBucketShift are b. A bucket of [0, 1) spans at most 2^-9 (near 1),
+// narrower than any step (the narrowest, near 0, is 1 / (255 × 12.92) = 3e-4), so at most one
+// threshold falls inside it: the byte is first[b], or first[b] + 1 from that threshold on; one
+// load and one comparison. Equal to encode_srgb8 for every float because encode_srgb8 never
+// decreases: image_test's DISABLED_ exhaustive test checks every float of [0, 1] (12 s, by
+// hand); the suite checks each step's edges. decode[k] = srgb_to_linear(k / 255), what the byte
+// k means (as load_image decodes a PNG), and encode(decode[k]) = k for every k (tested).
+struct Srgb8Tables {
+  static constexpr int kBucketShift = 15;
+  static constexpr std::uint32_t kOneBits = 0x3F800000u;  // 1.0f
+  static constexpr std::size_t kBuckets = (kOneBits >> kBucketShift) + 1;
+  std::array<float, 256> threshold{};
+  // first, and 3 bytes of zeros after it: a 4-byte gather at the last bucket (render_target.hpp's
+  // 8-lane encode) stays inside the array.
+  std::array<std::uint8_t, kBuckets + 3> first{};
+  std::array<float, 256> decode{};
+
+  // = encode_srgb8(linear), for every float.
+  std::uint8_t encode(float linear) const {
+    if (!(linear > 0)) return 0;  // also NaN
+    if (linear >= 1) return 255;
+    const std::uint8_t k = first[std::bit_cast<std::uint32_t>(linear) >> kBucketShift];
+    return std::uint8_t(k + (linear >= threshold[k]));
+  }
+};
+const Srgb8Tables& srgb8_tables();
+
+// 8-bit sRGB RGBA as GL's SRGB8_ALPHA8 and an 8-bit PNG store it (an 8-bit RenderTarget's
+// pixels): r, g, b sRGB-encoded (encode_srgb8_table), alpha linear (encode_unorm8), 4 bytes a
+// pixel, rows top to bottom.
+struct Srgb8Image {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> bytes;  // r g b a, r g b a, ...: width × height × 4
+
+  Srgb8Image() = default;
+  Srgb8Image(int width, int height);  // transparent black (every byte 0); the limits below
+  const std::uint8_t* at(int x, int y) const { return &bytes[4 * (std::size_t(y) * std::size_t(width) + std::size_t(x))]; }
+  vec4 color(int x, int y) const;  // decoded: Srgb8Tables::decode for r g b, a / 255
+};
+
+// Every pixel decoded (Srgb8Image::color); and every pixel encoded as save_image encodes one.
+Image decode_srgb8_image(const Srgb8Image& image);
+Srgb8Image encode_srgb8_image(const Image& image);
 
 // Loads an image with 1 to 4 channels (grey, grey+alpha, RGB, RGBA; any further channels are
 // ignored) of 8, 16 or 32 bits.
@@ -69,5 +124,8 @@ Image load_image(const std::filesystem::path& path, ColorRole role = ColorRole::
 // (a normal map) is stored as its numbers in 8-bit files too, not sRGB-encoded: load it
 // back with ColorRole::data.
 void save_image(const std::filesystem::path& path, const Image& image, ColorRole role = ColorRole::color);
+// An 8-bit image (an 8-bit RenderTarget's): to an 8-bit format its bytes as they are, encoded no
+// second time; to a float format decoded (decode_srgb8_image). As above otherwise.
+void save_image(const std::filesystem::path& path, const Srgb8Image& image);
 
 }  // namespace glass

@@ -87,7 +87,7 @@ class AccuracyCost : public ::testing::Test {
 };
 
 const std::vector<std::string> kKnobs = {"filtering", "derivatives", "interpolation", "subpixel", "supersampling",
-                                         "shading",   "mesh",        "tangents",      "depth"};
+                                         "shading",   "mesh",        "tangents",      "depth",        "target"};
 
 TEST_F(AccuracyCost, EveryKnobWithItsSettingsAndOneReference) {
   std::vector<std::string> ids;
@@ -96,7 +96,7 @@ TEST_F(AccuracyCost, EveryKnobWithItsSettingsAndOneReference) {
     EXPECT_FALSE(k.scene.empty()) << k.id;
     EXPECT_FALSE(k.why.empty()) << k.id;
     EXPECT_FALSE(k.buys.empty()) << k.id;
-    EXPECT_GE(k.settings.size(), 3u) << k.id;
+    EXPECT_GE(k.settings.size(), k.id == "target" ? 2u : 3u) << k.id;  // the target knob: 8-bit against float
     int references = 0;
     for (const auto& s : k.settings) {
       references += s.reference;
@@ -139,6 +139,13 @@ TEST_F(AccuracyCost, TheStepsUpThatMustHelpDo) {
   // Reversed float depth z-fights less than standard at the same near plane.
   EXPECT_GT(setting("depth", "standard, near 0.05").error.share_off, 0.01);
   EXPECT_LT(setting("depth", "reversed").error.share_off, setting("depth", "standard, near 0.05").error.share_off);
+  // The 8-bit target's error is its rounding to sRGB levels, no more: half a level at most
+  // (plus float noise), no pixel off by a level, but not nothing.
+  const auto& eight = setting("target", "8-bit sRGB");
+  EXPECT_GT(eight.error.rmse, 0);
+  EXPECT_LE(eight.error.max_error, 0.5 / 255 + 1e-6);
+  EXPECT_EQ(eight.error.share_off, 0);
+  EXPECT_TRUE(setting("target", "float").reference);
 }
 
 TEST_F(AccuracyCost, TheCsvHasEveryRowWithTheSameNumbers) {

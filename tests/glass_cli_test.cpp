@@ -159,8 +159,34 @@ INSTANTIATE_TEST_SUITE_P(
                       BadUsage{{"--no-such-option"}, "--no-such-option"},
                       BadUsage{{"--trace-json", "t.json"}, "--trace-pixel"},  // needs a pixel to trace
                       BadUsage{{"--rasterizer", "zigzag"}, "zigzag"}, BadUsage{{"--light", "1,2"}, "'1,2'"},
+                      BadUsage{{"--color-format", "srgb8"}, "'srgb8'"},
                       // Outside the image (64x48, pixels 0..63 x 0..47): checked once the size is known.
                       BadUsage{{"--size", "64x48", "--trace-pixel", "64,10"}, "64,10"}));
+
+// --color-format srgb8_alpha8 draws into an 8-bit target and saves its bytes: at one sample the
+// PNG is the float target's, byte for byte (one encode, the same one); the EXR is those bytes decoded.
+TEST(GlassCli, AnEightBitTargetSavesTheFloatTargetsPngBytes) {
+  const fs::path floats = fresh("format_rgba32f.png"), bytes = fresh("format_srgb8.png"), exr = fresh("format_srgb8.exr");
+  const std::vector<std::string> common{"render", "--size", "96x54", "--samples", "1", "-q"};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> a = common;
+    a.insert(a.end(), extra.begin(), extra.end());
+    return a;
+  };
+  ASSERT_EQ(run_glass(with({"-o", floats.string()}), "format_rgba32f").code, 0);
+  ASSERT_EQ(run_glass(with({"-o", bytes.string(), "--color-format", "srgb8_alpha8"}), "format_srgb8").code, 0);
+  ASSERT_EQ(run_glass(with({"-o", exr.string(), "--color-format", "srgb8_alpha8"}), "format_srgb8_exr").code, 0);
+  const glass::Image a = glass::load_image(floats, glass::ColorRole::data), b = glass::load_image(bytes, glass::ColorRole::data);
+  EXPECT_TRUE(a.pixels == b.pixels);
+  const glass::Image decoded = glass::load_image(exr);  // linear floats, as stored
+  ASSERT_EQ(decoded.pixels.size(), b.pixels.size());
+  const glass::Srgb8Tables& t = glass::srgb8_tables();
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < b.pixels.size(); ++i)
+    for (int c = 0; c < 3; ++c)  // b holds byte / 255 (OpenImageIO's conversion: within an ulp)
+      differ += decoded.pixels[i][c] != t.decode[std::size_t(std::lround(b.pixels[i][c] * 255.0f))];
+  EXPECT_EQ(differ, 0u);
+}
 
 TEST(GlassCli, AnUnknownImageExtensionIsAUsageError) {
   const fs::path image = fresh("unknown_extension.xyz");

@@ -33,6 +33,7 @@
 #include <ostream>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <malloc.h>
@@ -178,10 +179,10 @@ inline double time_ms(const RenderFn& render, int threads, const Options& o, Ima
 // first touch of a fresh page costs about 10 µs, so a render into new memory each time would
 // time the kernel's page faults (20 ms of a 1 ms draw at 640x360), not the drawing. (run() also
 // asks malloc to keep freed memory, for the images the renders hand back.)
-inline RenderTarget& scratch_target(int width, int height) {
-  static std::map<std::pair<int, int>, std::unique_ptr<RenderTarget>> targets;
-  std::unique_ptr<RenderTarget>& t = targets[{width, height}];
-  if (!t) t = std::make_unique<RenderTarget>(width, height);
+inline RenderTarget& scratch_target(int width, int height, glass::ColorFormat format = glass::ColorFormat::rgba32f) {
+  static std::map<std::tuple<int, int, glass::ColorFormat>, std::unique_ptr<RenderTarget>> targets;
+  std::unique_ptr<RenderTarget>& t = targets[{width, height, format}];
+  if (!t) t = std::make_unique<RenderTarget>(width, height, glass::TargetOptions{.color_format = format});
   return *t;
 }
 
@@ -353,10 +354,12 @@ inline std::unique_ptr<LitAssets> make_lit_assets(const Options& o) {
 
 enum class Lit { flat, gouraud, phong, world_space_map, tangent_space_map };
 
+// `format`: the target's colour (the target knob); the image read back as linear floats (an 8-bit
+// target's bytes decoded, Srgb8Tables::decode).
 inline Image render_lit(const glass::Mesh& mesh, Lit how, const glass::Texture* map, int width, int height,
-                        int threads) {
+                        int threads, glass::ColorFormat format = glass::ColorFormat::rgba32f) {
   using namespace lod_normal_map;
-  RenderTarget& target = scratch_target(width, height);
+  RenderTarget& target = scratch_target(width, height, format);
   target.clear(vec4(0.02f, 0.02f, 0.03f, 1.0f), 1.0f, threads);
   const float aspect = float(width) / float(height);
   const auto lit = [&](auto s) {
@@ -391,7 +394,7 @@ inline Image render_lit(const glass::Mesh& mesh, Lit how, const glass::Texture* 
       break;
     }
   }
-  return target.image();
+  return target.read_image();
 }
 
 // ---- 9. Depth: six pairs of near-coplanar panels, from 50 m to 1.6 km -------------------------
@@ -584,6 +587,22 @@ inline std::vector<Knob> knobs(const Assets& a, const Options& o) {
                 {"standard, near 0.5 m", panels(false, 0.5f, false)},
                 {"reversed, near 0.05 m", panels(true, 0.05f, false)},
                 {"reference: the red panels alone", panels(true, 0.05f, true), true}}});
+
+  const auto target = [=](glass::ColorFormat format) -> RenderFn {
+    return [=](int t) { return render_lit(l->low, Lit::phong, nullptr, w, h, t, format); };
+  };
+  k.push_back({"target", "Colour target: 8-bit sRGB vs float",
+               "The " + low_tris + "-triangle sphere lit per pixel (Phong, the shading knob's), into a target of 8-bit "
+               "sRGB RGBA (ColorFormat::srgb8_alpha8, GL's SRGB8_ALPHA8: 4 bytes a pixel, each write encoded once by "
+               "a table) or of linear floats (rgba32f, the default: 16 bytes a pixel). Times include reading the "
+               "image back (the 8-bit one decoded).",
+               "the float target (linear floats, unquantised)",
+               "The 8-bit target keeps what a display shows: its error is the rounding to 256 sRGB levels, half a "
+               "level at most (1/510 = 0.00196), the same rounding a PNG save of the float image does, so no pixel "
+               "is off by more than a level; it writes a quarter of the bytes. The float target keeps values above 1 "
+               "and the fractions between levels, for a later pass (blending, tone mapping, an EXR) to use.",
+               {{"8-bit sRGB (srgb8_alpha8)", target(glass::ColorFormat::srgb8_alpha8)},
+                {"float (rgba32f)", target(glass::ColorFormat::rgba32f), true}}});
   return k;
 }
 

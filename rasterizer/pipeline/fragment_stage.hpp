@@ -78,10 +78,10 @@ GLASS_INLINE_FRAGMENT inline void process_fragment(RenderTarget& target, const S
   // stores waits for them to retire (a store-forwarding stall). perf showed it as most of a
   // flat-shaded fragment's time, and, once GCC had merged four plain component copies, as a
   // third of a student shader's fragment. An inlined shader's colour stays in registers.
+  // The write: the floats as they are, or (an 8-bit target) encoded once (render_target.hpp).
   float r = color->r, g = color->g, b = color->b, a = color->a;
   keep_scalar(r), keep_scalar(g), keep_scalar(b), keep_scalar(a);
-  vec4& out = target.color(x, y);
-  out.r = r, out.g = g, out.b = b, out.a = a;
+  target.write_color(x, y, r, g, b, a);
   if (depth_test && options.depth_write) target.depth(x, y) = depth;
   if (trace) [[unlikely]]
     trace->written = true;
@@ -154,11 +154,17 @@ GLASS_FLATTEN_BLOCK inline void process_block(RenderTarget& target, const Shader
       store_lanes(out.color.w, c[3]);
   alignas(32) float z[kBlockLanes];
   store_lanes(depth, z);
+  if (target.color_format() == ColorFormat::srgb8_alpha8) {  // 8 lanes encoded at once, each as process_fragment's write
+    target.write_srgb8_block(b.x0, b.y0, written, c);
+    if (depth_test && options.depth_write)
+      for (int lane = 0; lane < kBlockLanes; ++lane)
+        if ((written >> lane) & 1u) target.depth(b.x0 + lane % 4, b.y0 + lane / 4) = z[lane];
+    return;
+  }
   for (int lane = 0; lane < kBlockLanes; ++lane) {
     if (!((written >> lane) & 1u)) continue;
     const int x = b.x0 + lane % 4, y = b.y0 + lane / 4;
-    vec4& o = target.color(x, y);
-    o.r = c[0][lane], o.g = c[1][lane], o.b = c[2][lane], o.a = c[3][lane];
+    target.write_color(x, y, c[0][lane], c[1][lane], c[2][lane], c[3][lane]);
     if (depth_test && options.depth_write) target.depth(x, y) = z[lane];
   }
 }

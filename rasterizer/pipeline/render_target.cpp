@@ -3,6 +3,7 @@
 #include "counters.hpp"
 
 #include <cstdint>
+#include <cstring>
 #include <string>
 
 #if defined(__SSE2__)
@@ -19,15 +20,51 @@ namespace glass {
 static_assert(kMaxViewportSize <= kMaxImageSize &&
               static_cast<long long>(kMaxViewportSize) * kMaxViewportSize <= kMaxImageTexels);
 
-RenderTarget::RenderTarget(int width, int height, TargetOptions options) {
+const char* color_format_name(ColorFormat format) {
+  switch (format) {
+    case ColorFormat::rgba32f: return "rgba32f";
+    case ColorFormat::srgb8_alpha8: return "srgb8_alpha8";
+  }
+  return "?";
+}
+
+std::optional<ColorFormat> parse_color_format(std::string_view name) {
+  for (const ColorFormat f : {ColorFormat::rgba32f, ColorFormat::srgb8_alpha8})
+    if (name == color_format_name(f)) return f;
+  return std::nullopt;
+}
+
+RenderTarget::RenderTarget(int width, int height, TargetOptions options)
+    : width_(width), height_(height), format_(options.color_format) {
   if (width < 1 || height < 1 || width > kMaxViewportSize || height > kMaxViewportSize)
     throw Error("render target size " + std::to_string(width) + "x" + std::to_string(height) +
                 " is out of range (1 to " + std::to_string(kMaxViewportSize) + " per side)");
-  color_ = Image(width, height);
+  if (format_ != ColorFormat::rgba32f && format_ != ColorFormat::srgb8_alpha8)
+    throw Error("render target: colour format " + std::to_string(int(format_)) +
+                " is not one of ColorFormat's (rgba32f, srgb8_alpha8)");
+  if (format_ == ColorFormat::rgba32f) {
+    color_ = Image(width, height);
+  } else {
+    color8_ = Srgb8Image(width, height);
+    const std::uint8_t black[4] = {0, 0, 0, 255};  // as the float target starts: opaque black
+    for (std::size_t i = 0; i < color8_.bytes.size(); i += 4) std::memcpy(&color8_.bytes[i], black, 4);
+    srgb8_ = &srgb8_tables();
+  }
   if (options.depth) {
-    depth_.assign(color_.pixels.size(), 1.0f);
+    depth_.assign(std::size_t(width) * std::size_t(height), 1.0f);
     ++counters().depth_buffers_allocated;
   }
+}
+
+void RenderTarget::wrong_format(const char* what) const {
+  throw Error(std::string("RenderTarget::") + what + " is " +
+              (format_ == ColorFormat::rgba32f ? "an srgb8_alpha8 target's; this target is rgba32f (linear floats)"
+                                               : "an rgba32f target's; this target is srgb8_alpha8 (8-bit)") +
+              ": read_color, write_color and read_image work on either");
+}
+
+Image RenderTarget::read_image() const {
+  return format_ == ColorFormat::rgba32f ? color_ : decode_srgb8_image(color8_);
 }
 
 namespace {
@@ -51,23 +88,50 @@ void fill_16_bytes(float* begin, float* end, const float (&value)[4], bool strea
   for (int k = 0; begin < end; ++begin, k = (k + 1) % 4) *begin = value[k];
 }
 
+// Fills [begin, end) (a multiple of 4 bytes) with copies of the 4 bytes at `value`, streaming
+// as fill_16_bytes does (an 8-bit 1080p target is 8 MB).
+void fill_4_bytes(std::uint8_t* begin, std::uint8_t* end, const std::uint8_t (&value)[4], bool stream) {
+#if defined(__SSE2__)
+  if (stream && reinterpret_cast<std::uintptr_t>(begin) % 16 == 0) {
+    std::uint32_t word;
+    std::memcpy(&word, value, 4);
+    const __m128i v = _mm_set1_epi32(int(word));
+    for (; begin + 16 <= end; begin += 16) _mm_stream_si128(reinterpret_cast<__m128i*>(begin), v);
+    _mm_sfence();
+  }
+#endif
+  for (; begin < end; begin += 4) std::memcpy(begin, value, 4);
+}
+
 }  // namespace
 
 // On every core (DrawOptions::threads' default: GLASS_THREADS or all), in bands of 64k pixels.
 // Each pixel gets the same value whoever writes it.
 void RenderTarget::clear(vec4 color, float depth, int threads) {
   constexpr std::size_t kBand = std::size_t{1} << 16;  // pixels a thread clears at a time
-  const std::size_t pixels = color_.pixels.size();
+  const std::size_t pixels = std::size_t(width_) * std::size_t(height_);
   constexpr std::size_t kStreamPixels = std::size_t{1} << 20;  // 16 MiB of colour and more: stream
   const bool stream = pixels >= kStreamPixels;
   const float c[4] = {color.r, color.g, color.b, color.a}, d[4] = {depth, depth, depth, depth};
+  std::uint8_t c8[4] = {};
+  if (format_ == ColorFormat::srgb8_alpha8)
+    c8[0] = srgb8_->encode(color.r), c8[1] = srgb8_->encode(color.g), c8[2] = srgb8_->encode(color.b),
+    c8[3] = encode_unorm8(color.a);
   parallel_for((pixels + kBand - 1) / kBand, resolve_threads(threads), [&](std::size_t band) {
     const std::size_t begin = band * kBand, end = std::min(pixels, begin + kBand);
-    fill_16_bytes(&color_.pixels[begin].r, &color_.pixels[begin].r + 4 * (end - begin), c, stream);
+    if (format_ == ColorFormat::rgba32f)
+      fill_16_bytes(&color_.pixels[begin].r, &color_.pixels[begin].r + 4 * (end - begin), c, stream);
+    else
+      fill_4_bytes(color8_.bytes.data() + 4 * begin, color8_.bytes.data() + 4 * end, c8, stream);
     if (!depth_.empty()) fill_16_bytes(depth_.data() + begin, depth_.data() + end, d, stream);
   });
 }
 
-void RenderTarget::save(const std::filesystem::path& path) const { save_image(path, color_); }
+void RenderTarget::save(const std::filesystem::path& path) const {
+  if (format_ == ColorFormat::rgba32f)
+    save_image(path, color_);
+  else
+    save_image(path, color8_);
+}
 
 }  // namespace glass

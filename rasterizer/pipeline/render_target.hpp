@@ -1,47 +1,183 @@
-// What a draw writes into: linear float RGBA colour, and optionally a float depth buffer.
+// What a draw writes into: colour, in one of two formats, and optionally a float depth buffer.
+//
+// The colour format (TargetOptions::color_format), as GL names its internal formats:
+//   rgba32f       linear float RGBA, 16 bytes a pixel (the default): each write stores the
+//                 shader's floats as they are. color(x, y) and image() are these floats.
+//   srgb8_alpha8  8-bit RGBA, 4 bytes a pixel, as GL's SRGB8_ALPHA8 (a window's usual buffer):
+//                 each write is encoded once, r g b by the sRGB transfer function of the value
+//                 clamped to [0, 1] rounded to nearest (encode_srgb8, by its table), alpha
+//                 linear (encode_unorm8), so every path (scalar, wide), thread count and build
+//                 gives the same bytes; these are the bytes saving the float target's image to
+//                 a PNG would store. A read decodes with the exact 256-entry table
+//                 (Srgb8Tables::decode). srgb8_image() is the bytes; save() to a PNG writes them
+//                 as they are, to an EXR decoded.
+// read_color and write_color work on either format; color(x, y) and image() are the float
+// target's own floats, and srgb8_image() the 8-bit target's bytes: each throws glass::Error,
+// naming the format, on the other.
 #pragma once
 
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
+#include <optional>
+#include <string_view>
 #include <vector>
 
 #include "../image.hpp"
 #include "rect.hpp"
 
+#if defined(__AVX2__)
+#include <immintrin.h>
+#endif
+
 namespace glass {
+
+enum class ColorFormat {
+  rgba32f,       // linear float RGBA, 16 bytes a pixel (the default)
+  srgb8_alpha8,  // 8-bit sRGB-encoded RGB and linear alpha, 4 bytes a pixel (GL's SRGB8_ALPHA8)
+};
+
+// "rgba32f", "srgb8_alpha8": as scene files ("render": {"color_format": ...}) and glass render's
+// --color-format spell them; parse_color_format gives nullopt for any other name.
+const char* color_format_name(ColorFormat format);
+std::optional<ColorFormat> parse_color_format(std::string_view name);
 
 struct TargetOptions {
   bool depth = true;  // allocate a depth buffer (without one, draws skip the depth test, as in GL)
+  ColorFormat color_format = ColorFormat::rgba32f;
 };
 
 class RenderTarget {
  public:
   // Throws glass::Error, with the size, for sizes outside 1..kMaxViewportSize (16384, setup.hpp:
   // the largest viewport draw() accepts) per side; checked before anything is allocated. The
-  // largest target, 16384², is 2^28 pixels: 4 GiB of colour and 1 GiB of depth.
+  // largest target, 16384², is 2^28 pixels: 4 GiB of float colour (1 GiB of 8-bit) and 1 GiB of depth.
   RenderTarget(int width, int height, TargetOptions options = {});
 
-  int width() const { return color_.width; }
-  int height() const { return color_.height; }
+  int width() const { return width_; }
+  int height() const { return height_; }
   Rect rect() const { return {0, 0, width(), height()}; }
   bool has_depth() const { return !depth_.empty(); }
+  ColorFormat color_format() const { return format_; }
 
-  // Every pixel to `color`, every depth to `depth`, on `threads` threads (0: as DrawOptions::threads
-  // 0, GLASS_THREADS or every core; 1: the calling thread only).
+  // Every pixel to `color` (an 8-bit target: encoded once, as a write), every depth to `depth`,
+  // on `threads` threads (0: as DrawOptions::threads 0, GLASS_THREADS or every core; 1: the
+  // calling thread only).
   void clear(vec4 color = vec4(0, 0, 0, 1), float depth = 1.0f, int threads = 0);
 
-  vec4& color(int x, int y) { return color_.at(x, y); }
-  const vec4& color(int x, int y) const { return color_.at(x, y); }
+  // Either format. read_color: the colour as linear floats (an 8-bit pixel decoded);
+  // write_color: what a draw's fragment writes (an 8-bit pixel encoded once, as above).
+  vec4 read_color(int x, int y) const {
+    if (format_ == ColorFormat::rgba32f) return color_.at(x, y);
+    return color8_.color(x, y);
+  }
+  void write_color(int x, int y, float r, float g, float b, float a) {
+    if (format_ == ColorFormat::rgba32f) {
+      vec4& o = color_.at(x, y);
+      o.r = r, o.g = g, o.b = b, o.a = a;
+    } else {
+      write_srgb8(x, y, r, g, b, a);
+    }
+  }
+  void write_color(int x, int y, vec4 c) { write_color(x, y, c.r, c.g, c.b, c.a); }
+
+  // The wide path's write into an 8-bit target (srgb8_alpha8 only): the lanes of `lanes` (bit i:
+  // lane i) of the 4x2 block at (x0, y0), lane i at (x0 + i % 4, y0 + i / 4) with the colour
+  // c[0..3][i]. Each lane's bytes are write_color's (tests/srgb8_target_test.cpp compares the
+  // paths); the 8 lanes are encoded at once (with AVX2: the tables read by gathers, the same
+  // load and comparison per lane) and a full row of 4 is stored as one 16-byte word.
+  void write_srgb8_block(int x0, int y0, std::uint32_t lanes, const float (&c)[4][8]) {
+    alignas(32) std::uint32_t words[8];
+#if defined(__AVX2__)
+    const Srgb8Tables& t = *srgb8_;
+    const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f);
+    // Clamped to [0, 1] as Srgb8Tables::encode clamps: max_ps returns its second operand for a
+    // NaN and for ±0, so NaN and -0 become +0 (code 0), and 1 or more is 1.0 (code 255: the
+    // bucket of 1.0 starts at 255 and threshold[255] is infinity).
+    const auto clamped = [&](const float* v) { return _mm256_min_ps(_mm256_max_ps(_mm256_load_ps(v), zero), one); };
+    const auto srgb = [&](const float* v) {
+      const __m256 x = clamped(v);
+      const __m256i bucket = _mm256_srli_epi32(_mm256_castps_si256(x), Srgb8Tables::kBucketShift);
+      const __m256i k = _mm256_and_si256(
+          _mm256_i32gather_epi32(reinterpret_cast<const int*>(t.first.data()), bucket, 1), _mm256_set1_epi32(0xFF));
+      const __m256 edge = _mm256_i32gather_ps(t.threshold.data(), k, 4);
+      return _mm256_sub_epi32(k, _mm256_castps_si256(_mm256_cmp_ps(x, edge, _CMP_GE_OQ)));  // k + (x >= edge)
+    };
+    const auto unorm = [&](const float* v) {  // encode_unorm8: i + (x - i >= 0.5), x = a · 255
+      const __m256 x = _mm256_mul_ps(clamped(v), _mm256_set1_ps(255.0f));
+      const __m256i i = _mm256_cvttps_epi32(x);
+      const __m256 fraction = _mm256_sub_ps(x, _mm256_cvtepi32_ps(i));
+      return _mm256_sub_epi32(i, _mm256_castps_si256(_mm256_cmp_ps(fraction, _mm256_set1_ps(0.5f), _CMP_GE_OQ)));
+    };
+    const __m256i rgba = _mm256_or_si256(_mm256_or_si256(srgb(c[0]), _mm256_slli_epi32(srgb(c[1]), 8)),
+                                         _mm256_or_si256(_mm256_slli_epi32(srgb(c[2]), 16), _mm256_slli_epi32(unorm(c[3]), 24)));
+    _mm256_store_si256(reinterpret_cast<__m256i*>(words), rgba);
+#else
+    for (int i = 0; i < 8; ++i) {
+      const std::uint8_t p[4] = {srgb8_->encode(c[0][i]), srgb8_->encode(c[1][i]), srgb8_->encode(c[2][i]),
+                                 encode_unorm8(c[3][i])};
+      std::memcpy(&words[i], p, 4);
+    }
+#endif
+    for (int row = 0; row < 2; ++row) {
+      const std::uint32_t in_row = (lanes >> (4 * row)) & 0xFu;
+      if (in_row == 0xFu) {
+        std::memcpy(&color8_.bytes[4 * index(x0, y0 + row)], &words[4 * row], 16);
+        continue;
+      }
+      for (int i = 0; i < 4; ++i)
+        if ((in_row >> i) & 1u) std::memcpy(&color8_.bytes[4 * index(x0 + i, y0 + row)], &words[4 * row + i], 4);
+    }
+  }
+
+  // The float target's pixels (rgba32f only).
+  vec4& color(int x, int y) {
+    if (format_ != ColorFormat::rgba32f) [[unlikely]]
+      wrong_format("color(x, y)");
+    return color_.at(x, y);
+  }
+  const vec4& color(int x, int y) const {
+    if (format_ != ColorFormat::rgba32f) [[unlikely]]
+      wrong_format("color(x, y)");
+    return color_.at(x, y);
+  }
+  const Image& image() const {
+    if (format_ != ColorFormat::rgba32f) [[unlikely]]
+      wrong_format("image()");
+    return color_;
+  }
+  // The 8-bit target's bytes (srgb8_alpha8 only).
+  const Srgb8Image& srgb8_image() const {
+    if (format_ != ColorFormat::srgb8_alpha8) [[unlikely]]
+      wrong_format("srgb8_image()");
+    return color8_;
+  }
+  // Either format: the colours as linear floats, a copy (an 8-bit target's decoded).
+  Image read_image() const;
+
   float& depth(int x, int y) { return depth_[index(x, y)]; }
   float depth(int x, int y) const { return depth_[index(x, y)]; }
-  const Image& image() const { return color_; }
 
-  // See save_image: 8-bit formats are sRGB-encoded, float formats stay linear; the file
-  // appears complete or not at all.
+  // See save_image: a float target to an 8-bit format is sRGB-encoded, to a float format stays
+  // linear; an 8-bit target to an 8-bit format writes its bytes as they are, to a float format
+  // decoded. The file appears complete or not at all.
   void save(const std::filesystem::path& path) const;
 
  private:
   std::size_t index(int x, int y) const { return std::size_t(y) * std::size_t(width()) + std::size_t(x); }
-  Image color_;
+  // One 8-bit pixel, encoded by the tables (one load and one comparison a channel, no pow) and
+  // stored as one 4-byte word.
+  void write_srgb8(int x, int y, float r, float g, float b, float a) {
+    const std::uint8_t p[4] = {srgb8_->encode(r), srgb8_->encode(g), srgb8_->encode(b), encode_unorm8(a)};
+    std::memcpy(&color8_.bytes[4 * index(x, y)], p, 4);
+  }
+  [[noreturn]] void wrong_format(const char* what) const;
+
+  int width_ = 0, height_ = 0;
+  ColorFormat format_ = ColorFormat::rgba32f;
+  Image color_;         // rgba32f's pixels (empty otherwise)
+  Srgb8Image color8_;   // srgb8_alpha8's bytes (empty otherwise)
+  const Srgb8Tables* srgb8_ = nullptr;  // srgb8_tables(), looked up once
   std::vector<float> depth_;
 };
 

@@ -303,9 +303,12 @@ std::unique_ptr<RenderJob> begin_render(const Scene& scene, const RenderOptions&
 
   job->view = scene.camera.view();
   job->projection = scene.camera.projection(float(job->width) / float(job->height));
-  job->target = std::make_unique<RenderTarget>(job->width * job->factor, job->height * job->factor,
-                                               TargetOptions{.depth = scene.settings.depth_test});
   const bool debug_view = options.view != View::color && options.view != View::wireframe;
+  // A debug view's values are read back (the depth view normalises the depths it wrote): floats.
+  job->color_format = debug_view ? ColorFormat::rgba32f : options.color_format.value_or(scene.settings.color_format);
+  job->target = std::make_unique<RenderTarget>(
+      job->width * job->factor, job->height * job->factor,
+      TargetOptions{.depth = scene.settings.depth_test, .color_format = job->color_format});
   job->target->clear(debug_view ? vec4(0, 0, 0, 0) : scene.settings.background);
   if (options.trace_pixel) job->trace = PixelTrace{.pixel = *options.trace_pixel, .fragments = {}, .draws = 0};
   return job;
@@ -400,19 +403,26 @@ RenderResult finish_render(RenderJob& job) {
   const RenderTarget& t = *job.target;
   // The resolve: each output pixel the mean of its factor × factor samples (a box filter over
   // the pixel's square, the samples at the centres of a regular grid of sub-pixels).
-  r.image = Image(job.width, job.height);
+  // An 8-bit target's samples are decoded, averaged the same way, and the mean encoded once.
   const int f = job.factor;
-  for (int y = 0; y < job.height; ++y)
-    for (int x = 0; x < job.width; ++x) {
-      if (f == 1) {
-        r.image.at(x, y) = t.color(x, y);
-        continue;
+  if (t.color_format() == ColorFormat::srgb8_alpha8 && f == 1) {
+    r.srgb8 = t.srgb8_image();
+  } else {
+    r.image = Image(job.width, job.height);
+    for (int y = 0; y < job.height; ++y)
+      for (int x = 0; x < job.width; ++x) {
+        if (f == 1) {
+          r.image.at(x, y) = t.read_color(x, y);
+          continue;
+        }
+        vec4 sum(0);
+        for (int j = 0; j < f; ++j)
+          for (int i = 0; i < f; ++i) sum += t.read_color(x * f + i, y * f + j);
+        r.image.at(x, y) = sum / float(f * f);
       }
-      vec4 sum(0);
-      for (int j = 0; j < f; ++j)
-        for (int i = 0; i < f; ++i) sum += t.color(x * f + i, y * f + j);
-      r.image.at(x, y) = sum / float(f * f);
-    }
+    if (t.color_format() == ColorFormat::srgb8_alpha8) r.srgb8 = encode_srgb8_image(r.image);
+  }
+  if (r.srgb8) r.image = decode_srgb8_image(*r.srgb8);
   r.stats = job.stats;
   r.trace = std::move(job.trace);
   r.variants = std::move(job.variants);
@@ -545,13 +555,20 @@ RenderResult render(const Scene& scene, const RenderOptions& options) {
   return detail::finish_render(*job);
 }
 
+void save_result(const std::filesystem::path& path, const RenderResult& result) {
+  if (result.srgb8)
+    save_image(path, *result.srgb8);
+  else
+    save_image(path, result.image);
+}
+
 RenderResult render_outputs(const Scene& scene, const RenderOptions& options) {
   std::optional<RenderResult> first;
   for (const SceneOutput& out : scene.outputs) {
     RenderOptions o = options;
     o.view = out.view;
     RenderResult r = render(scene, o);
-    save_image(out.path, r.image);
+    save_result(out.path, r);
     if (!first || (out.view == View::color && first->variants.size() && first->variants[0].rfind("debug:", 0) == 0))
       first = std::move(r);
   }

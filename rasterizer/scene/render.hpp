@@ -31,6 +31,7 @@ struct RenderOptions {
   std::optional<int> width{}, height{};  // override the scene's settings
   std::optional<int> samples{};
   std::optional<int> threads{};
+  std::optional<ColorFormat> color_format{};  // RenderSettings::color_format
   View view = View::color;
   ShadingPath shading = ShadingPath::automatic;  // DrawOptions::shading: the same image either way
   Rasterizer rasterizer = Rasterizer::halfspace;  // DrawOptions::rasterizer: the same image either way
@@ -60,7 +61,11 @@ PbrShader pbr_shader(const ObjectContext& c);
 PbrMaps pbr_maps(const ObjectContext& c);  // its textures
 
 struct RenderResult {
-  Image image{};                    // linear RGBA, width x height of the output
+  Image image{};                    // linear RGBA, width x height of the output (of an 8-bit target: srgb8 decoded)
+  // An 8-bit target's output (color_format srgb8_alpha8, the colour and wireframe views): its bytes
+  // as drawn (one sample per pixel) or resolved (the samples decoded, averaged in linear as the
+  // float resolve does, encoded once). save_result stores them as they are.
+  std::optional<Srgb8Image> srgb8{};
   DrawStats stats{};                // all draws together (at the supersampled resolution)
   SimulationCounters counters{};    // what was simulated, across the whole render (loading included)
   std::optional<PixelTrace> trace{};
@@ -74,6 +79,10 @@ struct RenderResult {
 };
 
 RenderResult render(const Scene& scene, const RenderOptions& options = {});
+
+// Saves a render's output (save_image): an 8-bit target's bytes as they are (to a float format
+// decoded), else the float image.
+void save_result(const std::filesystem::path& path, const RenderResult& result);
 
 template <class MakeShader>
 RenderResult render_with(const Scene& scene, const RenderOptions& options, MakeShader&& make_shader);
@@ -114,6 +123,7 @@ struct RenderJob {
   int width = 0, height = 0;  // of the output
   int samples = 1, factor = 1;  // samples per pixel = factor²
   int threads = 0;              // DrawOptions::threads: 0 all cores, 1 single-threaded
+  ColorFormat color_format = ColorFormat::rgba32f;  // the target's
   std::unique_ptr<RenderTarget> target{};
   std::vector<PreparedObject> objects{};
   std::vector<std::shared_ptr<const Texture>> textures{};  // loaded for this render; the samplers point into them

@@ -19,6 +19,7 @@
 #include "../geometry/tangents.hpp"
 #include "../math.hpp"
 #include "../pipeline/options.hpp"
+#include "../pipeline/render_target.hpp"
 #include "../shading/camera.hpp"
 #include "../shading/lights.hpp"
 #include "../shading/normal_map.hpp"
@@ -144,6 +145,10 @@ struct RenderSettings {
   int threads = 0;  // 0: the machine's cores
   vec4 background{0, 0, 0, 1};  // linear RGBA
   bool depth_test = true;       // false: no depth buffer is allocated, triangles draw in order
+  // The target's colour (render_target.hpp): linear floats, or 8-bit sRGB as a window's buffer
+  // (each write encoded once; samples resolved in linear, then encoded; RenderResult::srgb8).
+  // The debug views other than wireframe draw into floats either way (they read their values back).
+  ColorFormat color_format = ColorFormat::rgba32f;
 };
 
 struct SceneOutput {

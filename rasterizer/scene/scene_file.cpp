@@ -493,6 +493,8 @@ class Parser {
                                                             {"mirrored_repeat", Wrap::mirrored_repeat},
                                                             {"clamp_to_edge", Wrap::clamp_to_edge},
                                                             {"clamp_to_border", Wrap::clamp_to_border}};
+  static constexpr std::pair<const char*, ColorFormat> kColorFormats[] = {{"rgba32f", ColorFormat::rgba32f},
+                                                                         {"srgb8_alpha8", ColorFormat::srgb8_alpha8}};
   static constexpr std::pair<const char*, View> kViews[] = {{"color", View::color},
                                                             {"depth", View::depth},
                                                             {"normals", View::normals},
@@ -630,7 +632,7 @@ class Parser {
   }
 
   RenderSettings read_settings(const json& j, const std::string& path) const {
-    require_object(j, path, {"width", "height", "samples", "threads", "background", "depth_test"});
+    require_object(j, path, {"width", "height", "samples", "threads", "background", "depth_test", "color_format"});
     RenderSettings s;
     const auto member = [&](const char* key) { return path_member(path, key); };
     if (j.contains("width")) s.width = read_int(j["width"], member("width"), 1, kMaxImageSide);
@@ -644,6 +646,7 @@ class Parser {
     if (j.contains("threads")) s.threads = read_int(j["threads"], member("threads"), 0, kMaxThreads);
     if (j.contains("background")) s.background = read_rgba(j["background"], member("background"));
     if (j.contains("depth_test")) s.depth_test = read_bool(j["depth_test"], member("depth_test"));
+    if (j.contains("color_format")) s.color_format = read_enum(j["color_format"], member("color_format"), kColorFormats);
     return s;
   }
 

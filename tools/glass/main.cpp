@@ -105,6 +105,15 @@ CLI::Validator samples_check() {
       "");
 }
 
+CLI::Validator color_format_check() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        if (!glass::parse_color_format(s)) return in_quotes(s) + " is not rgba32f or srgb8_alpha8";
+        return {};
+      },
+      "");
+}
+
 CLI::Validator pixel_check() {
   return CLI::Validator(
       [](std::string& s) -> std::string {
@@ -192,7 +201,8 @@ CLI::Validator image_path_check() {
 
 struct RenderArgs {
   std::string scene;  // empty: the showcase
-  std::string output, size, samples, threads, view, trace_pixel, trace_json, eye, target, light, shading, filter, rasterizer;
+  std::string output, size, samples, threads, view, trace_pixel, trace_json, eye, target, light, shading, filter, rasterizer,
+      color_format;
   bool stats = false, quiet = false;
 };
 
@@ -251,6 +261,7 @@ int run_render(const RenderArgs& args) {
   if (!args.threads.empty()) options.threads = *parse_int(args.threads);
   if (!args.view.empty()) options.view = glass::parse_view(args.view);
   if (!args.rasterizer.empty()) options.rasterizer = *parse_rasterizer(args.rasterizer);
+  if (!args.color_format.empty()) options.color_format = glass::parse_color_format(args.color_format);
   const int width = options.width.value_or(scene.settings.width);
   const int height = options.height.value_or(scene.settings.height);
   const int samples = options.samples.value_or(scene.settings.samples);
@@ -286,7 +297,7 @@ int run_render(const RenderArgs& args) {
   }
   if (one_image) {
     if (path.has_parent_path()) fs::create_directories(path.parent_path());
-    glass::save_image(path, result.image);
+    glass::save_result(path, result);  // an 8-bit target's bytes as they are
   }
   if (!args.trace_json.empty()) {
     if (!result.trace) throw glass::Error("render() returned no trace of pixel " + args.trace_pixel);
@@ -393,6 +404,11 @@ int main(int argc, char** argv) {
   render->add_option("--rasterizer", args.rasterizer, "halfspace (the default) or scanline; the image is the same")
       ->type_name("NAME")
       ->check(rasterizer_check());
+  render->add_option("--color-format", args.color_format,
+                     "The target's colour: rgba32f (linear float, the default) or srgb8_alpha8 (8-bit sRGB, encoded "
+                     "once per write), overriding the scene's")
+      ->type_name("NAME")
+      ->check(color_format_check());
   render->add_flag("-q,--quiet", args.quiet, "No progress bar, no 'wrote' lines, no warnings");
   CLI::App* views = app.add_subcommand("views", "List the debug views (for --view)");
   ViewArgs view_args;
@@ -402,6 +418,9 @@ int main(int argc, char** argv) {
   view->add_option("--size", view_size, "Window size, overriding the scene's (e.g. 960x540)")
       ->type_name("WxH")
       ->check(size_check());
+  view->add_option("--color-format", view_args.color_format, "The target's colour: rgba32f or srgb8_alpha8 (key c)")
+      ->type_name("NAME")
+      ->check(color_format_check());
   view->add_option("--script", view_args.script, "Drive the window from FILE (drag, click, wheel, key, screenshot, grab, trace, copy, quit)")
       ->type_name("FILE");
   // After the subcommands: CLI11 copies a parent's footer into subcommands added later.

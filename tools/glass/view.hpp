@@ -3,12 +3,13 @@
 // image. The library never links SDL or ImGui: only the glass command does, and only when CMake
 // finds both (Debian's libsdl2-dev and libimgui-dev); without them `glass view` says so and exits 1.
 //
-//   glass view [scene.json] [--size WxH] [--script FILE]
+//   glass view [scene.json] [--size WxH] [--color-format rgba32f|srgb8_alpha8] [--script FILE]
 //
 // The mouse and the keys are listed in view_overlay.hpp (kKeyHelp), in the window's Keys tab and
 // on the terminal (h or ?): drag orbits, shift- or middle-drag pans, the wheel zooms, right-drag
-// and the arrow keys move the first point light, a click selects a pixel; v, m, f, x, t, n switch
-// the view, the shading model, the filter, the rasterizer, the threads and the samples at rest.
+// and the arrow keys move the first point light, a click selects a pixel; v, m, f, x, t, n, c switch
+// the view, the shading model, the filter, the rasterizer, the threads, the samples at rest and
+// the target's colour format (float or 8-bit sRGB: RenderSettings::color_format).
 // While the camera moves the window shows one sample per pixel; at rest, the samples at rest.
 //
 // A screenshot (s: out/view_<n>.png) is rendered afresh and saved by save_image, as `glass
@@ -43,6 +44,7 @@ struct ViewArgs {
   std::string scene;  // empty: the showcase
   int width = 0, height = 0;  // 0: the scene's
   std::string script;
+  std::string color_format;  // --color-format: rgba32f or srgb8_alpha8; empty: the scene's
 };
 
 // Runs the window until quit; 0 on a normal quit. Throws glass::Error when there is no display,

@@ -19,4 +19,11 @@ inline void window_bytes(const glass::Image& image, std::vector<std::uint8_t>& b
   }
 }
 
+// An 8-bit target's output (RenderResult::srgb8): its bytes as they are, alpha opaque. The same
+// bytes as window_bytes of its decoded image (encoding a decoded byte gives the byte back).
+inline void window_bytes(const glass::Srgb8Image& image, std::vector<std::uint8_t>& bytes) {
+  bytes = image.bytes;
+  for (std::size_t i = 3; i < bytes.size(); i += 4) bytes[i] = 255;
+}
+
 }  // namespace glass_cli

@@ -63,6 +63,7 @@ void frame_tab(const ViewState& s) {
     row("shading", s.shading < 0 ? "as the scene says" : glass::shading_model_name(kShadingModels[std::size_t(s.shading)]));
     row("filter", s.filter < 0 ? "as the scene says" : std::string(kFilters[std::size_t(s.filter)]));
     row("rasterizer", std::string(rasterizer_name(s.rasterizer)));
+    row("colour target", glass::color_format_name(s.scene.settings.color_format));
     row("threads", s.threads == 1 ? "1 (the single-threaded mode)"
                                   : s.threads == 0 ? "all cores (" + std::to_string(cores) + ")" : std::to_string(s.threads));
     const int tile = glass::DrawOptions{}.tile_size;  // render() draws with the default

@@ -21,7 +21,7 @@ struct KeyHelp {
   const char* keys;
   const char* what;
 };
-inline constexpr std::array<KeyHelp, 17> kKeyHelp{{
+inline constexpr std::array<KeyHelp, 18> kKeyHelp{{
     {"drag", "orbit the camera about its target"},
     {"shift-drag, middle-drag", "pan (the target follows the hand)"},
     {"wheel", "zoom towards the target"},
@@ -33,6 +33,7 @@ inline constexpr std::array<KeyHelp, 17> kKeyHelp{{
     {"x", "rasterizer: halfspace / scanline (the same image)"},
     {"t", "threads: all cores / 1 (the same image)"},
     {"n", "samples per pixel at rest: 1, 4, 16"},
+    {"c", "colour target: linear float (rgba32f) / 8-bit sRGB (srgb8_alpha8)"},
     {"r", "reset the camera and the light"},
     {"s", "screenshot (out/view_<n>.png) and the glass render command for it"},
     {"j", "save the selected pixel's history as JSON (out/view_trace_<n>.json)"},

@@ -71,6 +71,7 @@ void rebuild(ViewState& s) {
   if (s.shading >= 0) override_shading(s.scene, s.loaded, kShadingModels[std::size_t(s.shading)]);
   if (s.filter >= 0) override_filter(s.scene, kFilters[std::size_t(s.filter)]);
   s.scene.settings.threads = s.threads;
+  if (s.color_format) s.scene.settings.color_format = *s.color_format;
   if (!at_home(s)) {
     s.scene.camera.eye = s.orbit.position(s.loaded.camera.eye, s.loaded.camera.target);
     s.scene.camera.target = s.orbit.target;
@@ -108,6 +109,8 @@ std::string render_command(const ViewState& s, const std::string& scene_arg, con
   if (s.shading >= 0) c += std::string(" --shading ") + glass::shading_model_name(kShadingModels[std::size_t(s.shading)]);
   if (s.filter >= 0) c += " --filter " + std::string(kFilters[std::size_t(s.filter)]);
   if (s.rasterizer != glass::Rasterizer::halfspace) c += " --rasterizer " + std::string(rasterizer_name(s.rasterizer));
+  if (s.scene.settings.color_format != s.loaded.settings.color_format)
+    c += std::string(" --color-format ") + glass::color_format_name(s.scene.settings.color_format);
   if (trace_json.empty()) {
     if (s.rest_samples != s.loaded.settings.samples) c += " --samples " + std::to_string(s.rest_samples);
   } else {
@@ -178,6 +181,7 @@ ViewSession::ViewSession(const ViewArgs& args) : args_(args) {
   s_.height = args.height > 0 ? args.height : s_.loaded.settings.height;
   s_.threads = s_.loaded.settings.threads;
   s_.rest_samples = s_.loaded.settings.samples;
+  if (!args.color_format.empty()) s_.color_format = glass::parse_color_format(args.color_format);  // checked by main
   go_home(s_);
   rebuild(s_);
   mouse_ = {s_.width / 2, s_.height / 2};
@@ -370,6 +374,12 @@ void ViewSession::handle_key(const SDL_KeyboardEvent& event) {
     say("samples at rest: %d\n", s_.rest_samples);
     changed();
   }
+  if (key == SDLK_c) {
+    s_.color_format = s_.scene.settings.color_format == glass::ColorFormat::rgba32f ? glass::ColorFormat::srgb8_alpha8
+                                                                                     : glass::ColorFormat::rgba32f;
+    say("colour target: %s\n", glass::color_format_name(*s_.color_format));
+    changed();
+  }
   if (key == SDLK_LEFT || key == SDLK_RIGHT || key == SDLK_UP || key == SDLK_DOWN) {
     if (!s_.has_light) {
       say("light: the scene has no point light to move\n");
@@ -417,7 +427,10 @@ void ViewSession::show(int samples) {
   const Uint64 start = SDL_GetPerformanceCounter();
   glass::RenderResult r;
   guarded([&] { r = glass::render(s_.scene, render_options(s_, samples)); });
-  window_bytes(r.image, pixels_);
+  if (r.srgb8)
+    window_bytes(*r.srgb8, pixels_);  // an 8-bit target's bytes as they are
+  else
+    window_bytes(r.image, pixels_);
   SDL_UpdateTexture(sdl_->texture, nullptr, pixels_.data(), s_.width * 4);
   // The frame's time: the render, the bytes and the upload (not the overlay, nor the wait for the screen).
   const double seconds = double(SDL_GetPerformanceCounter() - start) / double(SDL_GetPerformanceFrequency());
@@ -456,7 +469,7 @@ void ViewSession::screenshot(fs::path path) {
   glass::RenderResult r;
   guarded([&] { r = glass::render(s_.scene, render_options(s_, s_.rest_samples)); });
   if (path.has_parent_path()) fs::create_directories(path.parent_path());
-  glass::save_image(path, r.image);
+  glass::save_result(path, r);
   say("wrote %s: %s\n", path.string().c_str(), render_command(s_, args_.scene, path).c_str());
 }
 

@@ -87,6 +87,7 @@ struct ViewState {
   glass::View view = glass::View::color;
   int shading = -1, filter = -1;  // into kShadingModels, kFilters; -1: as the scene says
   glass::Rasterizer rasterizer = glass::Rasterizer::halfspace;
+  std::optional<glass::ColorFormat> color_format{};  // the target's (c, --color-format); none: the scene's
   int threads = 0;       // RenderOptions::threads: 0 all cores, 1 single-threaded
   int rest_samples = 1;  // at rest; 1 while the camera moves
   Frame frame{};
