@@ -74,10 +74,12 @@ const Srgb8Tables& srgb8_tables() {
     for (std::size_t b = 0; b < T::kBuckets; ++b) {
       const float lowest = std::bit_cast<float>(std::uint32_t(b << T::kBucketShift));
       while (k < 255 && t.threshold[k] <= lowest) ++k;
-      t.first[b] = std::uint8_t(k);
       const float highest = std::bit_cast<float>(std::uint32_t(((b + 1) << T::kBucketShift) - 1));
       if (k + 1 < 255 && t.threshold[k + 1] <= highest)  // two steps in one bucket: the premise broke
         throw Error("srgb8_tables: two sRGB steps in one bucket; kBucketShift is too large");
+      const std::uint32_t next = std::bit_cast<std::uint32_t>(t.threshold[k]);  // infinity for k = 255
+      const std::uint32_t edge = next >> T::kBucketShift == b ? (next & T::kLowBits) : T::kLowBits + 1;
+      t.step[b] = std::uint32_t(k) << 24 | edge;
     }
     for (int c = 0; c < 256; ++c) t.decode[std::size_t(c)] = srgb_to_linear(float(c) / 255.0f);
     return t;

@@ -7,6 +7,7 @@
 // (the render target, textures, the normal-map baker, the scene), so none includes a room above it.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cstdint>
@@ -52,40 +53,42 @@ std::uint8_t encode_srgb8_table(float linear);
 // Clamp to [0, 1], round v·255 to nearest (halves up); NaN → 0 (alpha). In integer steps, no
 // lround: the float product x = v·255 and its whole part i are exact, and so is x − i, so
 // i + (x − i >= 0.5) is lround(x) for every float (image_test checks each step's edges).
+// Without a branch (a pixel's channels hit 0 and 1 unpredictably): v > 0 ? v : 0 maps NaN and -0
+// to +0, then at most 1.
 inline std::uint8_t encode_unorm8(float v) {
-  if (!(v > 0)) return 0;  // also NaN
-  if (v >= 1) return 255;
-  const float x = v * 255.0f;
+  const float x = std::min(v > 0 ? v : 0.0f, 1.0f) * 255.0f;
   const int i = int(x);
   return std::uint8_t(i + (x - float(i) >= 0.5f));
 }
 
 // encode_srgb8 and its inverse as tables, built once (on first use, thread-safe):
 // threshold[k], the smallest float that encodes to k + 1 (found by bisection from encode_srgb8
-// itself; threshold[255] = infinity), and first[b], the byte of the smallest float of bucket b,
-// the floats whose bits >> kBucketShift are b. A bucket of [0, 1) spans at most 2^-9 (near 1),
-// narrower than any step (the narrowest, near 0, is 1 / (255 × 12.92) = 3e-4), so at most one
-// threshold falls inside it: the byte is first[b], or first[b] + 1 from that threshold on; one
-// load and one comparison. Equal to encode_srgb8 for every float because encode_srgb8 never
-// decreases: image_test's DISABLED_ exhaustive test checks every float of [0, 1] (12 s, by
-// hand); the suite checks each step's edges. decode[k] = srgb_to_linear(k / 255), what the byte
-// k means (as load_image decodes a PNG), and encode(decode[k]) = k for every k (tested).
+// itself; threshold[255] = infinity). A positive float's bits order as the float, and a bucket,
+// the floats whose bits >> kBucketShift are the same, spans at most 2^-9 of [0, 1) (near 1),
+// narrower than any step (the narrowest, near 0, is 1 / (255 × 12.92) = 3e-4; the widest bucket
+// against its step is 0.44 of it, near 1): at most one threshold falls inside a bucket. So
+// step[b] holds the byte k of the bucket's smallest float (k << 24) and where in the bucket k + 1
+// starts (the low kBucketShift bits of threshold[k], or 2^kBucketShift when it starts past the
+// bucket): the byte is k, plus 1 from there on. One load and one integer comparison, no pow.
+// Equal to encode_srgb8 for every float because encode_srgb8 never decreases: image_test's
+// DISABLED_ exhaustive test checks every float of [0, 1] (12 s, by hand); the suite checks each
+// step's edges. decode[k] = srgb_to_linear(k / 255), what the byte k means (as load_image
+// decodes a PNG), and encode(decode[k]) = k for every k (tested).
 struct Srgb8Tables {
   static constexpr int kBucketShift = 15;
+  static constexpr std::uint32_t kLowBits = (1u << kBucketShift) - 1;
   static constexpr std::uint32_t kOneBits = 0x3F800000u;  // 1.0f
   static constexpr std::size_t kBuckets = (kOneBits >> kBucketShift) + 1;
   std::array<float, 256> threshold{};
-  // first, and 3 bytes of zeros after it: a 4-byte gather at the last bucket (render_target.hpp's
-  // 8-lane encode) stays inside the array.
-  std::array<std::uint8_t, kBuckets + 3> first{};
+  std::array<std::uint32_t, kBuckets> step{};  // 130 KB
   std::array<float, 256> decode{};
 
-  // = encode_srgb8(linear), for every float.
+  // = encode_srgb8(linear), for every float. Clamped without a branch, as encode_unorm8 (NaN
+  // and -0 to +0, in bucket 0: byte 0; 1 and above to 1.0, the last bucket: byte 255).
   std::uint8_t encode(float linear) const {
-    if (!(linear > 0)) return 0;  // also NaN
-    if (linear >= 1) return 255;
-    const std::uint8_t k = first[std::bit_cast<std::uint32_t>(linear) >> kBucketShift];
-    return std::uint8_t(k + (linear >= threshold[k]));
+    const float x = std::min(linear > 0 ? linear : 0.0f, 1.0f);
+    const std::uint32_t bits = std::bit_cast<std::uint32_t>(x), s = step[bits >> kBucketShift];
+    return std::uint8_t((s >> 24) + ((bits & kLowBits) >= (s & 0xFFFFFFu)));
   }
 };
 const Srgb8Tables& srgb8_tables();

@@ -103,7 +103,9 @@ TEST(Srgb8Encoding, TheEncodeOfEachOfThe256DecodedValuesIsItsByte) {
     EXPECT_EQ(t.decode[std::size_t(k)], glass::srgb_to_linear(float(k) / 255.0f)) << k;
     EXPECT_EQ(t.encode(t.decode[std::size_t(k)]), k) << k;
     EXPECT_EQ(glass::encode_unorm8(float(k) / 255.0f), k) << k;
-    if (k > 0) EXPECT_LT(t.decode[std::size_t(k - 1)], t.decode[std::size_t(k)]) << k;
+    if (k > 0) {
+      EXPECT_LT(t.decode[std::size_t(k - 1)], t.decode[std::size_t(k)]) << k;
+    }
   }
   EXPECT_EQ(t.decode[0], 0.0f);
   EXPECT_EQ(t.decode[255], 1.0f);

@@ -81,7 +81,12 @@ GLASS_INLINE_FRAGMENT inline void process_fragment(RenderTarget& target, const S
   // The write: the floats as they are, or (an 8-bit target) encoded once (render_target.hpp).
   float r = color->r, g = color->g, b = color->b, a = color->a;
   keep_scalar(r), keep_scalar(g), keep_scalar(b), keep_scalar(a);
-  target.write_color(x, y, r, g, b, a);
+  if (target.color_format() == ColorFormat::rgba32f) [[likely]] {
+    vec4& out = target.color_unchecked(x, y);
+    out.r = r, out.g = g, out.b = b, out.a = a;
+  } else {
+    target.write_color(x, y, r, g, b, a);
+  }
   if (depth_test && options.depth_write) target.depth(x, y) = depth;
   if (trace) [[unlikely]]
     trace->written = true;
@@ -90,6 +95,23 @@ GLASS_INLINE_FRAGMENT inline void process_fragment(RenderTarget& target, const S
 // E_i at the 8 lanes, each converted int64 to float as screen_barycentrics converts it.
 GLASS_INLINE_FRAGMENT inline WFloat edge_lanes(const QuadBlock& b, int i) {
   return WFloat([&](auto lane) { return float(b.edge[std::size_t(i)][lane]); });
+}
+
+// An 8-bit target's block write (RenderTarget::write_srgb8_block: 8 lanes encoded at once, each
+// as process_fragment's write), and the depths. Never inlined: process_block is flattened, and
+// the float path's block stays as it was without this code in it (its colours go from registers
+// straight into the target; perf measured the flat quad 12 % slower with it inlined).
+[[gnu::noinline]] inline void write_block_srgb8(RenderTarget& target, const QuadBlock& b, const WideColor& out,
+                                                const WFloat& depth, std::uint32_t written, bool write_depth) {
+  alignas(32) float c[4][kBlockLanes];
+  store_lanes(out.color.x, c[0]), store_lanes(out.color.y, c[1]), store_lanes(out.color.z, c[2]),
+      store_lanes(out.color.w, c[3]);
+  target.write_srgb8_block(b.x0, b.y0, written, c);
+  if (!write_depth) return;
+  alignas(32) float z[kBlockLanes];
+  store_lanes(depth, z);
+  for (int lane = 0; lane < kBlockLanes; ++lane)
+    if ((written >> lane) & 1u) target.depth(b.x0 + lane % 4, b.y0 + lane / 4) = z[lane];
 }
 
 // One block through the wide path: per lane exactly process_fragment's steps and values
@@ -149,22 +171,20 @@ GLASS_FLATTEN_BLOCK inline void process_block(RenderTarget& target, const Shader
   const std::uint32_t discarded = passed & bits_of(out.discarded);
   stats.fragments_discarded += std::uint64_t(std::popcount(discarded));
   const std::uint32_t written = passed & ~discarded;
+  if (target.color_format() == ColorFormat::srgb8_alpha8) {
+    write_block_srgb8(target, b, out, depth, written, depth_test && options.depth_write);
+    return;
+  }
   alignas(32) float c[4][kBlockLanes];
   store_lanes(out.color.x, c[0]), store_lanes(out.color.y, c[1]), store_lanes(out.color.z, c[2]),
       store_lanes(out.color.w, c[3]);
   alignas(32) float z[kBlockLanes];
   store_lanes(depth, z);
-  if (target.color_format() == ColorFormat::srgb8_alpha8) {  // 8 lanes encoded at once, each as process_fragment's write
-    target.write_srgb8_block(b.x0, b.y0, written, c);
-    if (depth_test && options.depth_write)
-      for (int lane = 0; lane < kBlockLanes; ++lane)
-        if ((written >> lane) & 1u) target.depth(b.x0 + lane % 4, b.y0 + lane / 4) = z[lane];
-    return;
-  }
   for (int lane = 0; lane < kBlockLanes; ++lane) {
     if (!((written >> lane) & 1u)) continue;
     const int x = b.x0 + lane % 4, y = b.y0 + lane / 4;
-    target.write_color(x, y, c[0][lane], c[1][lane], c[2][lane], c[3][lane]);
+    vec4& o = target.color_unchecked(x, y);
+    o.r = c[0][lane], o.g = c[1][lane], o.b = c[2][lane], o.a = c[3][lane];
     if (depth_test && options.depth_write) target.depth(x, y) = z[lane];
   }
 }

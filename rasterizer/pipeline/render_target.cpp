@@ -6,7 +6,9 @@
 #include <cstring>
 #include <string>
 
-#if defined(__SSE2__)
+#if defined(__AVX2__)
+#include <immintrin.h>
+#elif defined(__SSE2__)
 #include <emmintrin.h>
 #endif
 
@@ -125,6 +127,50 @@ void RenderTarget::clear(vec4 color, float depth, int threads) {
       fill_4_bytes(color8_.bytes.data() + 4 * begin, color8_.bytes.data() + 4 * end, c8, stream);
     if (!depth_.empty()) fill_16_bytes(depth_.data() + begin, depth_.data() + end, d, stream);
   });
+}
+
+void RenderTarget::write_srgb8_block(int x0, int y0, std::uint32_t lanes, const float (&c)[4][8]) {
+  alignas(32) std::uint32_t words[8];
+#if defined(__AVX2__)
+  const Srgb8Tables& t = *srgb8_;
+  const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f);
+  // Clamped to [0, 1] as Srgb8Tables::encode clamps: max_ps returns its second operand for a NaN
+  // and for ±0, so NaN and -0 become +0 (byte 0); 1 or more becomes 1.0 (byte 255: the last
+  // bucket starts at 255 and has no step).
+  const auto clamped = [&](const float* v) { return _mm256_min_ps(_mm256_max_ps(_mm256_load_ps(v), zero), one); };
+  const __m256i low_bits = _mm256_set1_epi32(int(Srgb8Tables::kLowBits)), edge_bits = _mm256_set1_epi32(0xFFFFFF);
+  const auto srgb = [&](const float* v) {  // (s >> 24) + (low >= edge), s = step[bits >> kBucketShift]
+    const __m256i bits = _mm256_castps_si256(clamped(v));
+    const __m256i s = _mm256_i32gather_epi32(reinterpret_cast<const int*>(t.step.data()),
+                                             _mm256_srli_epi32(bits, Srgb8Tables::kBucketShift), 4);
+    const __m256i below = _mm256_cmpgt_epi32(_mm256_and_si256(s, edge_bits), _mm256_and_si256(bits, low_bits));
+    return _mm256_add_epi32(_mm256_add_epi32(_mm256_srli_epi32(s, 24), _mm256_set1_epi32(1)), below);  // below: -1
+  };
+  const auto unorm = [&](const float* v) {  // encode_unorm8: i + (x - i >= 0.5), x = a · 255
+    const __m256 x = _mm256_mul_ps(clamped(v), _mm256_set1_ps(255.0f));
+    const __m256i i = _mm256_cvttps_epi32(x);
+    const __m256 fraction = _mm256_sub_ps(x, _mm256_cvtepi32_ps(i));
+    return _mm256_sub_epi32(i, _mm256_castps_si256(_mm256_cmp_ps(fraction, _mm256_set1_ps(0.5f), _CMP_GE_OQ)));
+  };
+  const __m256i rgba = _mm256_or_si256(_mm256_or_si256(srgb(c[0]), _mm256_slli_epi32(srgb(c[1]), 8)),
+                                       _mm256_or_si256(_mm256_slli_epi32(srgb(c[2]), 16), _mm256_slli_epi32(unorm(c[3]), 24)));
+  _mm256_store_si256(reinterpret_cast<__m256i*>(words), rgba);
+#else
+  for (int i = 0; i < 8; ++i) {
+    const std::uint8_t p[4] = {srgb8_->encode(c[0][i]), srgb8_->encode(c[1][i]), srgb8_->encode(c[2][i]),
+                               encode_unorm8(c[3][i])};
+    std::memcpy(&words[i], p, 4);
+  }
+#endif
+  for (int row = 0; row < 2; ++row) {
+    const std::uint32_t in_row = (lanes >> (4 * row)) & 0xFu;
+    if (in_row == 0xFu) {
+      std::memcpy(&color8_.bytes[4 * index(x0, y0 + row)], &words[4 * row], 16);
+      continue;
+    }
+    for (int i = 0; i < 4; ++i)
+      if ((in_row >> i) & 1u) std::memcpy(&color8_.bytes[4 * index(x0 + i, y0 + row)], &words[4 * row + i], 4);
+  }
 }
 
 void RenderTarget::save(const std::filesystem::path& path) const {

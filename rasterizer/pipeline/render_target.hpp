@@ -26,10 +26,6 @@
 #include "../image.hpp"
 #include "rect.hpp"
 
-#if defined(__AVX2__)
-#include <immintrin.h>
-#endif
-
 namespace glass {
 
 enum class ColorFormat {
@@ -72,7 +68,7 @@ class RenderTarget {
     return color8_.color(x, y);
   }
   void write_color(int x, int y, float r, float g, float b, float a) {
-    if (format_ == ColorFormat::rgba32f) {
+    if (format_ == ColorFormat::rgba32f) [[likely]] {
       vec4& o = color_.at(x, y);
       o.r = r, o.g = g, o.b = b, o.a = a;
     } else {
@@ -84,51 +80,10 @@ class RenderTarget {
   // The wide path's write into an 8-bit target (srgb8_alpha8 only): the lanes of `lanes` (bit i:
   // lane i) of the 4x2 block at (x0, y0), lane i at (x0 + i % 4, y0 + i / 4) with the colour
   // c[0..3][i]. Each lane's bytes are write_color's (tests/srgb8_target_test.cpp compares the
-  // paths); the 8 lanes are encoded at once (with AVX2: the tables read by gathers, the same
-  // load and comparison per lane) and a full row of 4 is stored as one 16-byte word.
-  void write_srgb8_block(int x0, int y0, std::uint32_t lanes, const float (&c)[4][8]) {
-    alignas(32) std::uint32_t words[8];
-#if defined(__AVX2__)
-    const Srgb8Tables& t = *srgb8_;
-    const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f);
-    // Clamped to [0, 1] as Srgb8Tables::encode clamps: max_ps returns its second operand for a
-    // NaN and for ±0, so NaN and -0 become +0 (code 0), and 1 or more is 1.0 (code 255: the
-    // bucket of 1.0 starts at 255 and threshold[255] is infinity).
-    const auto clamped = [&](const float* v) { return _mm256_min_ps(_mm256_max_ps(_mm256_load_ps(v), zero), one); };
-    const auto srgb = [&](const float* v) {
-      const __m256 x = clamped(v);
-      const __m256i bucket = _mm256_srli_epi32(_mm256_castps_si256(x), Srgb8Tables::kBucketShift);
-      const __m256i k = _mm256_and_si256(
-          _mm256_i32gather_epi32(reinterpret_cast<const int*>(t.first.data()), bucket, 1), _mm256_set1_epi32(0xFF));
-      const __m256 edge = _mm256_i32gather_ps(t.threshold.data(), k, 4);
-      return _mm256_sub_epi32(k, _mm256_castps_si256(_mm256_cmp_ps(x, edge, _CMP_GE_OQ)));  // k + (x >= edge)
-    };
-    const auto unorm = [&](const float* v) {  // encode_unorm8: i + (x - i >= 0.5), x = a · 255
-      const __m256 x = _mm256_mul_ps(clamped(v), _mm256_set1_ps(255.0f));
-      const __m256i i = _mm256_cvttps_epi32(x);
-      const __m256 fraction = _mm256_sub_ps(x, _mm256_cvtepi32_ps(i));
-      return _mm256_sub_epi32(i, _mm256_castps_si256(_mm256_cmp_ps(fraction, _mm256_set1_ps(0.5f), _CMP_GE_OQ)));
-    };
-    const __m256i rgba = _mm256_or_si256(_mm256_or_si256(srgb(c[0]), _mm256_slli_epi32(srgb(c[1]), 8)),
-                                         _mm256_or_si256(_mm256_slli_epi32(srgb(c[2]), 16), _mm256_slli_epi32(unorm(c[3]), 24)));
-    _mm256_store_si256(reinterpret_cast<__m256i*>(words), rgba);
-#else
-    for (int i = 0; i < 8; ++i) {
-      const std::uint8_t p[4] = {srgb8_->encode(c[0][i]), srgb8_->encode(c[1][i]), srgb8_->encode(c[2][i]),
-                                 encode_unorm8(c[3][i])};
-      std::memcpy(&words[i], p, 4);
-    }
-#endif
-    for (int row = 0; row < 2; ++row) {
-      const std::uint32_t in_row = (lanes >> (4 * row)) & 0xFu;
-      if (in_row == 0xFu) {
-        std::memcpy(&color8_.bytes[4 * index(x0, y0 + row)], &words[4 * row], 16);
-        continue;
-      }
-      for (int i = 0; i < 4; ++i)
-        if ((in_row >> i) & 1u) std::memcpy(&color8_.bytes[4 * index(x0 + i, y0 + row)], &words[4 * row + i], 4);
-    }
-  }
+  // paths); the 8 lanes are encoded at once (with AVX2: each channel's table entries read by one
+  // gather, the same integer comparison per lane) and a full row of 4 is stored as 16 bytes.
+  // Out of line: the float path's block, into which the fragment stage is flattened, stays as it was.
+  void write_srgb8_block(int x0, int y0, std::uint32_t lanes, const float (&c)[4][8]);
 
   // The float target's pixels (rgba32f only).
   vec4& color(int x, int y) {
@@ -141,6 +96,8 @@ class RenderTarget {
       wrong_format("color(x, y)");
     return color_.at(x, y);
   }
+  // The same without the check: the fragment stage's float write, once it has checked the format.
+  vec4& color_unchecked(int x, int y) { return color_.at(x, y); }
   const Image& image() const {
     if (format_ != ColorFormat::rgba32f) [[unlikely]]
       wrong_format("image()");
