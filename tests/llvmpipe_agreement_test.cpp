@@ -205,6 +205,40 @@ TEST_F(LlvmpipeAgreement, PbrSphereAgrees) {
   expect_rejected("wrong_metallic", scene, expected, kPbr);
 }
 
+// Each format against its twin: Glass's 8-bit target (ColorFormat::srgb8_alpha8) against
+// llvmpipe's SRGB8_ALPHA8 buffer, on the Phong quad. Measured (2026-12-24, 1920x1080 in
+// llvmpipe_compare): 58.8 dB, no pixel off by more than 1 level. Glass encodes each value to its
+// nearest level; llvmpipe's conversion on write is an approximation a level off at some values,
+// so the PSNR is below the float buffers' (98 dB) while no pixel moves by more than a level.
+// Required: PSNR >= 50 dB, <= 0.01% off by > 1, none by > 8; the light moved by 0.05 fails it.
+TEST_F(LlvmpipeAgreement, PhongQuadAgreesOnEightBitTargets) {
+  static glass::bench::GlRenderer* gl8 = nullptr;  // kept to the process's end, as gl_
+  if (!gl8) {
+    try {
+      gl8 = new glass::bench::GlRenderer(kWidth, kHeight, {.color = glass::bench::GlColorBuffer::srgb8});
+    } catch (const std::exception& e) {
+      GTEST_SKIP() << "no llvmpipe SRGB8_ALPHA8 buffer: " << e.what();
+    }
+  }
+  StandardScene scene = glass::bench::make_standard_scene("QuadPhong", kWidth, kHeight);
+  gl8->load(scene);
+  gl8->draw_frame();
+  gl8->finish();
+  const glass::Image expected = gl8->read_image();
+  const auto glass8 = [](const StandardScene& s) {
+    glass::RenderTarget target(s.width, s.height, {.color_format = glass::ColorFormat::srgb8_alpha8});
+    glass::bench::draw_standard_scene(s, target);
+    return target.read_image();
+  };
+  constexpr Tolerance kEightBit{.min_psnr_db = 50, .max_share_over_1 = 0.0001, .max_share_over_8 = 0};
+  const Agreement a = glass::bench::compare_images(glass8(scene), expected);
+  RecordProperty("agreement", describe(a));
+  EXPECT_TRUE(agrees(a, kEightBit)) << describe(a);
+  EXPECT_LE(a.max_difference, 1) << describe(a);
+  scene.lights.points[0].position.x += 0.05f;
+  EXPECT_FALSE(agrees(glass::bench::compare_images(glass8(scene), expected), kEightBit));
+}
+
 // The comparison itself: identical images agree exactly, and a one-level change shows.
 TEST(LlvmpipeAgreementMeasure, CountsLevels) {
   const float level_100 = glass::srgb_to_linear(100.0f / 255), level_110 = glass::srgb_to_linear(110.0f / 255);

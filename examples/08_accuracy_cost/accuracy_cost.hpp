@@ -647,6 +647,18 @@ inline std::string buys(const KnobResult& k) {
     if (!best || s.error.rmse < best->error.rmse) best = &s;
   }
   if (!first) return "";
+  const SettingResult* reference = nullptr;
+  std::size_t others = 0;
+  for (const SettingResult& s : k.settings) {
+    if (s.reference)
+      reference = &s;
+    else
+      ++others;
+  }
+  if (others == 1 && reference)  // one setting against its reference (the target knob): what the step costs and buys
+    return "From " + first->name + " to " + reference->name + ": RMSE " + significant(first->error.rmse) + " → 0 (largest " +
+           "difference " + significant(first->error.max_error) + ", pixels off " + percent(first->error.share_off) +
+           " %), for " + fixed(reference->ms1 / first->ms1, 2) + "x the time at 1 thread.";
   if (first == best) return first->name + " is already the most accurate setting short of the reference.";
   std::string s = "From " + first->name + " to " + best->name + ": RMSE " + significant(first->error.rmse) + " → " +
                   significant(best->error.rmse);
