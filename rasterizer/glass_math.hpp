@@ -72,11 +72,11 @@ using WUInt64 = stdx::fixed_size_simd<std::uint64_t, kWideLanes>;
 // a packed logical 64-bit shift, not an arithmetic one).
 [[gnu::always_inline]] inline std::uint64_t bits_of_double(double x) { return std::bit_cast<std::uint64_t>(x); }
 [[gnu::always_inline]] inline WUInt64 bits_of_double(const WDouble& x) {
-  return stdx::__proposed::simd_bit_cast<WUInt64>(x);
+  return bit_cast_lanes<WUInt64>(x);
 }
 [[gnu::always_inline]] inline double double_from_bits(std::uint64_t i) { return std::bit_cast<double>(i); }
 [[gnu::always_inline]] inline WDouble double_from_bits(const WUInt64& i) {
-  return stdx::__proposed::simd_bit_cast<WDouble>(i);
+  return bit_cast_lanes<WDouble>(i);
 }
 
 // select (wide.hpp), forced inline: GCC otherwise keeps wide.hpp's select out of line here,

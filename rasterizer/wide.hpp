@@ -29,6 +29,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <experimental/simd>
 #include <tuple>
 #include <type_traits>
@@ -82,6 +83,21 @@ using lane_of = std::conditional_t<std::is_arithmetic_v<F>, T, stdx::fixed_size_
 inline float lane(const WFloat& w, int i) { return w[std::size_t(i)]; }
 inline WFloat load_lanes(const float* p) { return WFloat(p, stdx::element_aligned); }
 inline void store_lanes(const WFloat& w, float* p) { w.copy_to(p, stdx::element_aligned); }
+
+// std::bit_cast lane by lane (a double's bits as a std::uint64_t, and back): a copy of the
+// object's bytes, both types holding their 8 lanes in order and nothing else (hence the
+// static_assert; memcpy rather than std::bit_cast, which the TS's simd, not formally trivially
+// copyable, does not take). The Parallelism TS alone: libstdc++ 12's __proposed::simd_bit_cast
+// is an extension that GCC 11 and libc++ lack. GCC compiles the copy away: pow, log2 and exp2
+// (glass_math.hpp) run as fast as with simd_bit_cast under AVX2, faster with SSE2 alone.
+template <class To, class From>
+[[gnu::always_inline]] inline To bit_cast_lanes(const From& x) {
+  static_assert(To::size() == From::size() && sizeof(To) == sizeof(From) &&
+                sizeof(typename To::value_type) * To::size() == sizeof(To));
+  To to;
+  std::memcpy(static_cast<void*>(&to), static_cast<const void*>(&x), sizeof to);
+  return to;
+}
 
 
 // GLSL's vectors over 8 lanes: WVec3 is what glm::vec3 is, lane by lane, and each function

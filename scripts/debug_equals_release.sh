@@ -16,9 +16,7 @@
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
-# The test programs that render the golden scenes (each writes test_output/<scene>.png).
-programs=(hello_texture_test photo_cube_test texture_filtering_test shading_models_test lit_texture_test
-          normal_mapping_example_test lod_normal_map_test debug_views_test pbr_test file_materials_test)
+source scripts/golden_programs.sh  # programs=(...): the test programs that render the golden scenes
 
 release_rendered=false
 [ "${1:-}" = "--release-rendered" ] && release_rendered=true

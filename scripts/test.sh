@@ -7,21 +7,25 @@
 #   3. Debug equals Release: the golden scenes rendered by a Debug (-O0) build, byte for byte
 #      the Release renders (scripts/debug_equals_release.sh);
 #   4. the tests again under AddressSanitizer + UndefinedBehaviorSanitizer (the asan preset; scripts/asan.sh);
-#   5. each libFuzzer target for a bounded time (scripts/fuzz.sh; clang).
+#   5. each libFuzzer target for a bounded time (scripts/fuzz.sh; clang);
+#   6. GCC 11 (Ubuntu 22.04's compiler): the library and the golden programs built with g++-11,
+#      every golden image identical byte for byte (scripts/golden_build.sh).
 # `bash scripts/test.sh --quick` runs step 1 only (the edit-compile-test loop).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 bash scripts/setup.sh
 step() { echo "== $1 (after ${SECONDS} s)"; }
-step "1/5 tests (Release)"
+step "1/6 tests (Release)"
 ctest --preset release
 [ "${1:-}" = "--quick" ] && exit 0
-step "2/5 the installed package and a consumer project"
+step "2/6 the installed package and a consumer project"
 bash scripts/consumer.sh build/release  # installs the tree step 1 tested
-step "3/5 Debug equals Release"
+step "3/6 Debug equals Release"
 bash scripts/debug_equals_release.sh --release-rendered  # step 1 rendered the Release golden scenes
-step "4/5 tests under AddressSanitizer + UBSan"
+step "4/6 tests under AddressSanitizer + UBSan"
 bash scripts/asan.sh  # the asan preset's build, each test program run once (ctest's one process a test is slow under ASan)
-step "5/5 fuzzing"
+step "5/6 fuzzing"
 if [ -f scripts/fuzz.sh ]; then bash scripts/fuzz.sh "${GLASS_FUZZ_SECONDS:-12}"; else echo "(no fuzzers yet)"; fi
+step "6/6 GCC 11: the golden images"
+bash scripts/golden_build.sh gcc11 -DCMAKE_CXX_COMPILER=g++-11
 echo "== whole suite passed in ${SECONDS} s"

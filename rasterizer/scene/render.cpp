@@ -59,7 +59,9 @@ bool has_tangents(const Mesh& mesh) {
 std::vector<FileMesh> load_meshes(const Scene& scene, std::size_t index, std::vector<std::string>& warnings) {
   const SceneObject& object = scene.objects[index];
   std::vector<FileMesh> meshes;
-  const auto add = [&](Mesh&& mesh) { meshes.push_back(FileMesh{std::make_shared<const Mesh>(std::move(mesh))}); };
+  // emplace_back() and then the mesh, not push_back(FileMesh{...}): GCC 11 warns that moving the
+  // temporary's empty std::optional<MaterialDesc> reads it uninitialised (a false positive).
+  const auto add = [&](Mesh&& mesh) { meshes.emplace_back().mesh = std::make_shared<const Mesh>(std::move(mesh)); };
   std::visit(
       [&](const auto& source) {
         using T = std::decay_t<decltype(source)>;
@@ -82,7 +84,7 @@ std::vector<FileMesh> load_meshes(const Scene& scene, std::size_t index, std::ve
           meshes = load_mesh_file(path, object.file_materials, warnings);
         } else {
           if (!source) throw Error(where(scene, index) + ": the mesh pointer is null");
-          meshes.push_back(FileMesh{source});
+          meshes.emplace_back().mesh = source;
         }
       },
       object.mesh);
