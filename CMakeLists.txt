@@ -102,6 +102,49 @@ else()
   message(STATUS "Glass: the wide path uses the baseline instruction set (GLASS_SIMD=${GLASS_SIMD})")
 endif()
 
+# The wide path's lane type (rasterizer/wide.hpp): std::experimental::simd where the standard
+# library has a usable one (libstdc++, GCC 11 and later), else Glass's portable 8-lane type
+# (rasterizer/wide_portable.hpp: libc++ 14's <experimental/simd> is declarations only, MSVC has
+# none). The two give the same bits (each operation lane by lane); "portable" forces the portable
+# type where std::experimental::simd exists too, so that the golden tests prove it (the suite does).
+set(GLASS_LANES "auto" CACHE STRING "Lane type of the wide path: auto, std (std::experimental::simd) or portable")
+set_property(CACHE GLASS_LANES PROPERTY STRINGS auto std portable)
+include(CheckCXXSourceCompiles)
+check_cxx_source_compiles([[
+#include <experimental/simd>
+namespace stdx = std::experimental;
+int main() {
+  float in[8] = {1, 2, 3, 4, 5, 6, 7, 8}, out[8];
+  stdx::fixed_size_simd<float, 8> a(in, stdx::element_aligned);
+  stdx::fixed_size_simd<float, 8> b = stdx::sqrt(a * a + 1.0f) / stdx::abs(a);
+  stdx::where(a < b, b) = stdx::floor(a);
+  const auto i = stdx::static_simd_cast<stdx::fixed_size_simd<int, 8>>(b);
+  b.copy_to(out, stdx::element_aligned);
+  return stdx::popcount(i > 2) + int(out[0]) + (stdx::all_of(stdx::isfinite(b)) ? 1 : 0);
+}]] GLASS_HAS_STD_SIMD)
+if(GLASS_LANES STREQUAL "auto")
+  if(GLASS_HAS_STD_SIMD)
+    set(GLASS_PORTABLE_LANES 0)
+  else()
+    set(GLASS_PORTABLE_LANES 1)
+  endif()
+elseif(GLASS_LANES STREQUAL "std")
+  if(NOT GLASS_HAS_STD_SIMD)
+    message(FATAL_ERROR "GLASS_LANES is 'std' but this standard library has no usable <experimental/simd>: say auto or portable")
+  endif()
+  set(GLASS_PORTABLE_LANES 0)
+elseif(GLASS_LANES STREQUAL "portable")
+  set(GLASS_PORTABLE_LANES 1)
+else()
+  message(FATAL_ERROR "GLASS_LANES is '${GLASS_LANES}': say auto, std or portable")
+endif()
+target_compile_definitions(glass PUBLIC GLASS_PORTABLE_LANES=${GLASS_PORTABLE_LANES})
+if(GLASS_PORTABLE_LANES)
+  message(STATUS "Glass: the wide path's lanes are Glass's portable type, rasterizer/wide_portable.hpp (GLASS_LANES=${GLASS_LANES})")
+else()
+  message(STATUS "Glass: the wide path's lanes are std::experimental::simd (GLASS_LANES=${GLASS_LANES})")
+endif()
+
 # The standard scenes (benchmarks/standard_scenes.cpp: every standard scene's shader drawn, about
 # 11 s to compile), compiled once for the benchmarks and llvmpipe_agreement_test, not once each.
 if(GLASS_BUILD_TESTS OR GLASS_BUILD_BENCHMARKS)

@@ -1,8 +1,6 @@
 #include "image.hpp"
 
 #include <OpenImageIO/imageio.h>
-#include <fcntl.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -17,6 +15,7 @@
 #include <system_error>
 
 #include "error.hpp"
+#include "platform.hpp"
 
 namespace glass {
 
@@ -223,7 +222,7 @@ void save_image(const std::filesystem::path& path, const Image& image, ColorRole
   std::string tmp_name(1, '.');
   tmp_name += path.stem().string();
   tmp_name += ".tmp";
-  tmp_name += std::to_string(::getpid());
+  tmp_name += std::to_string(detail::process_id());
   tmp_name += '-';
   tmp_name += std::to_string(counter++);
   tmp_name += path.extension().string();
@@ -236,9 +235,8 @@ void save_image(const std::filesystem::path& path, const Image& image, ColorRole
   };
   // Created here first for the system's reason when it cannot be (a read-only or full disk,
   // no permission); OpenImageIO's own message would not say. OpenImageIO then rewrites it.
-  if (const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666); fd >= 0) {
+  if (detail::create_empty_file(tmp)) {
     created = true;
-    ::close(fd);
   } else {
     fail("cannot create the temporary file " + quoted(tmp) + " beside it: " + std::strerror(errno));
   }

@@ -24,21 +24,44 @@
 // -ffp-contract=off (no fused multiply-add) and no -ffast-math (no approximate reciprocal or
 // square root). With AVX2 (the GLASS_SIMD build option, CMakeLists.txt) a WFloat is one
 // 256-bit register; on the x86-64 baseline it is two SSE registers: the same bits either way.
+//
+// Where the standard library has no usable <experimental/simd> (libc++ 14's is declarations
+// only, MSVC has none), wide_portable.hpp stands in: the same names, each operation lane by
+// lane, so the same bits. The build chooses at configure time (GLASS_LANES, CMakeLists.txt,
+// which says which in a message) and defines GLASS_PORTABLE_LANES; without the build, libstdc++
+// gets std::experimental::simd and any other library the portable type. Nothing outside this
+// file names std::experimental: stdx below is whichever of the two the build chose.
 #pragma once
 
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <experimental/simd>
 #include <tuple>
 #include <type_traits>
+
+#ifndef GLASS_PORTABLE_LANES
+#if defined(__GLIBCXX__) && __has_include(<experimental/simd>)
+#define GLASS_PORTABLE_LANES 0
+#else
+#define GLASS_PORTABLE_LANES 1
+#endif
+#endif
+#if GLASS_PORTABLE_LANES
+#include "wide_portable.hpp"
+#else
+#include <experimental/simd>
+#endif
 
 #include "math.hpp"
 
 namespace glass {
 
+#if GLASS_PORTABLE_LANES
+namespace stdx = portable_simd;
+#else
 namespace stdx = std::experimental;
+#endif
 
 inline constexpr int kWideLanes = 8;  // two 2x2 quads side by side: a 4x2 block of pixels
 using WFloat = stdx::fixed_size_simd<float, kWideLanes>;
@@ -59,12 +82,15 @@ inline stdx::simd<T, A> select(const typename stdx::simd<T, A>::mask_type& m, co
 }
 inline WFloat select(const WMask& m, const WFloat& a, const WFloat& b) { return select<float, WFloat::abi_type>(m, a, b); }
 
+// Glass's own all_of, any_of and none_of, for one lane (a bool) and for 8 (a mask of any element
+// type converts to WMask); declared here only. (Not `using stdx::all_of`: libc++ declares an
+// all_of(bool) of its own there, which would clash with the first.)
 inline bool any_of(bool m) { return m; }
 inline bool all_of(bool m) { return m; }
 inline bool none_of(bool m) { return !m; }
-using stdx::all_of;
-using stdx::any_of;
-using stdx::none_of;
+inline bool any_of(const WMask& m) { return stdx::any_of(m); }
+inline bool all_of(const WMask& m) { return stdx::all_of(m); }
+inline bool none_of(const WMask& m) { return stdx::none_of(m); }
 
 
 // Conversions, each the C++ conversion per lane (float(d) rounds to nearest, int(f) truncates).

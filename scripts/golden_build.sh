@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # The golden images from another build of Glass: another compiler (GCC 11), the portable lane
-# type (GLASS_PORTABLE_SIMD), another machine (aarch64 under qemu-user). Configures build/NAME
+# type (GLASS_LANES=portable), another machine (aarch64 under qemu-user). Configures build/NAME
 # with the CMake options given (Release, GLASS_WERROR as the environment says, only the library
 # and the test programs that render the golden scenes), builds those programs, runs their golden
 # comparisons and checks that every render is images/golden's file, byte for byte.
 # Called by scripts/test.sh (steps 6 to 8).
 #
 #   bash scripts/golden_build.sh gcc11 -DCMAKE_CXX_COMPILER=g++-11
-#   bash scripts/golden_build.sh portable -DGLASS_PORTABLE_SIMD=ON
+#   bash scripts/golden_build.sh portable -DGLASS_LANES=portable
 #   GLASS_RUN="qemu-aarch64 -L SYSROOT" bash scripts/golden_build.sh aarch64 -DCMAKE_TOOLCHAIN_FILE=...
 #
 # GLASS_RUN, when set, is the command each test program is run through (an emulator).

@@ -8,7 +8,7 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
 packages=(g++ cmake make pkg-config libglm-dev libopenimageio-dev libgtest-dev libbenchmark-dev libtinyobjloader-dev libtinygltf-dev libmeshoptimizer-dev nlohmann-json3-dev libcli11-dev gdb
           fonts-dejavu-core clang libclang-rt-14-dev
-          g++-11  # the suite's GCC 11 build (Ubuntu 22.04's compiler; scripts/golden_build.sh)
+          g++-11 libc++-dev libc++abi-dev  # the suite's GCC 11 build and its clang + libc++ check (steps 6 and 7)
           libegl-dev libopengl-dev libgl1-mesa-dri libegl-mesa0  # Mesa's llvmpipe, for benchmarks/llvmpipe_compare
           libsdl2-dev libimgui-dev xvfb xauth  # glass view's window (tools/glass/view.hpp), and a virtual display for its test
           mkdocs  # the documentation site (docs/, mkdocs.yml), built --strict by the test suite

@@ -407,7 +407,7 @@ struct NormalColour {
   glass::WideColor fragment(const glass::WideFragment<Varyings, WideVaryings>& f) const {
     ++wide_calls;
     // glm::normalize is v * inversesqrt(dot(v, v)), inversesqrt 1 / sqrt: the same here.
-    const glass::WFloat inv = 1.0f / glass::stdx::sqrt(glass::dot(f.varyings.normal, f.varyings.normal));
+    const glass::WFloat inv = 1.0f / glass::sqrt(glass::dot(f.varyings.normal, f.varyings.normal));
     const glass::WVec3 n = f.varyings.normal * inv;
     return {glass::WVec4(n * glass::WFloat(0.5f) + glass::WVec3(vec3(0.5f)), 1.0f)};
   }

@@ -1,7 +1,6 @@
 #include "gltf.hpp"
 
 #include <tiny_gltf.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -19,6 +18,7 @@
 #include <utility>
 
 #include "../error.hpp"
+#include "../platform.hpp"
 #include "tangents.hpp"
 
 namespace glass {
@@ -403,7 +403,7 @@ class Loader {
     // and call, removed again whatever happens.
     static std::atomic<unsigned> counter{0};
     const Path tmp = std::filesystem::temp_directory_path() /
-                     ("glass_gltf_" + std::to_string(::getpid()) + "_" + std::to_string(counter++) + ext);
+                     ("glass_gltf_" + std::to_string(detail::process_id()) + "_" + std::to_string(counter++) + ext);
     struct Remove {
       const Path& p;
       ~Remove() {

@@ -6,6 +6,7 @@
 #include <array>
 #include <charconv>
 #include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -117,9 +118,16 @@ class Scanner {
     for (std::size_t i = 1; i < t.size(); ++i) {
       double x = 0;
       const std::string_view s = t[i].starts_with('+') ? t[i].substr(1) : t[i];
+#if defined(__cpp_lib_to_chars)
       const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), x);
-      fail_unless(!s.empty() && ec == std::errc() && end == s.data() + s.size(),
-                  in_quotes(t[i]) + " is not a number");
+      const bool parsed = ec == std::errc() && end == s.data() + s.size();
+#else  // libc++ 14 has no floating-point std::from_chars: strtod, in the "C" locale Glass runs in
+      const std::string copy(s);
+      char* end = nullptr;
+      x = std::strtod(copy.c_str(), &end);
+      const bool parsed = end == copy.c_str() + copy.size();
+#endif
+      fail_unless(!s.empty() && parsed, in_quotes(t[i]) + " is not a number");
       fail_unless(std::isfinite(x), in_quotes(t[i]) + " is not finite");
       // tinyobjloader keeps floats: 1e39 would become infinity.
       fail_unless(std::isfinite(float(x)), in_quotes(t[i]) + " is too large for a float");

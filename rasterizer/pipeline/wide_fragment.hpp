@@ -155,7 +155,7 @@ WV WideFragment<V, WV>::derivative(int axis, const WMask& lanes) const {
 template <class V, class WV>
 WV WideFragment<V, WV>::quad_derivative(int axis, const WMask& lanes) const {
   const Triangle<N>& t = *triangle_;
-  counters().varying_floats_interpolated += std::uint64_t(stdx::popcount(lanes)) * 2 * N;
+  counters().varying_floats_interpolated += std::uint64_t(count_lanes(lanes)) * 2 * N;
   WideFloats out{};
   WMask finite(true);
   for (int k = 0; k < N; ++k) {

@@ -30,6 +30,16 @@ inline vec3 heat_ramp(float t) {
 }
 
 // A colour per integer, spread over hue (triangle ids): a fixed hash, so the same everywhere.
+// ++x, atomically (relaxed): std::atomic_ref, or where the standard library has none (libc++
+// before 19) the compilers' builtin that std::atomic_ref is made of.
+inline void add_one_atomically(std::uint32_t& x) {
+#if defined(__cpp_lib_atomic_ref)
+  std::atomic_ref<std::uint32_t>(x).fetch_add(1, std::memory_order_relaxed);
+#else
+  __atomic_fetch_add(&x, 1u, __ATOMIC_RELAXED);
+#endif
+}
+
 inline vec3 id_color(std::uint32_t id) {
   std::uint32_t h = id * 0x9E3779B1u;
   h ^= h >> 15, h *= 0x85EBCA77u, h ^= h >> 13;
@@ -99,9 +109,8 @@ struct DebugViewShader {
         if (std::countr_zero(covered) == (f.pixel.x & 1) + 2 * (f.pixel.y & 1))
           for (int k = 0; k < 4; ++k)
             if ((in_target >> k) & 1u)
-              std::atomic_ref<std::uint32_t>(
-                  (*overdraw)[std::size_t(y0 + k / 2) * std::size_t(overdraw_width) + std::size_t(x0 + k % 2)])
-                  .fetch_add(1, std::memory_order_relaxed);
+              add_one_atomically(
+                  (*overdraw)[std::size_t(y0 + k / 2) * std::size_t(overdraw_width) + std::size_t(x0 + k % 2)]);
         return std::nullopt;
       }
       case View::triangle_ids: return vec4(id_color(id_base + f.primitive_id), 1);
