@@ -18,9 +18,23 @@ endif()
 
 # Dependencies: Debian packages only (scripts/setup.sh installs them).
 find_package(glm REQUIRED)
-find_package(tinyobjloader REQUIRED)  # Debian's libtinyobjloader-dev: single precision
+find_package(tinyobjloader REQUIRED)  # Debian's libtinyobjloader-dev: single precision (its header; see below)
 find_package(TinyGLTF REQUIRED)       # Debian's libtinygltf-dev (2.7)
-find_package(meshoptimizer REQUIRED)  # Debian's libmeshoptimizer-dev (0.18): simplification
+# meshoptimizer (0.18, simplification): Debian's libmeshoptimizer-dev, or, with
+# GLASS_MESHOPTIMIZER_SOURCE naming its source tree (Debian's source package, which
+# scripts/debian_source.sh fetches with apt-get source), its files compiled into the library under
+# Glass's float rules (-ffp-contract=off). Debian's amd64 binary has no fused multiply-add (x86-64's
+# baseline has none); its arm64 binary has 130 (GCC contracts by default, and ARMv8 has FMA),
+# which change lod_normal_map.png: an aarch64 build must say GLASS_MESHOPTIMIZER_SOURCE.
+set(GLASS_MESHOPTIMIZER_SOURCE "" CACHE PATH "meshoptimizer's source tree, compiled into Glass with -ffp-contract=off (empty: Debian's library)")
+if(NOT GLASS_MESHOPTIMIZER_SOURCE)
+  find_package(meshoptimizer REQUIRED)
+  if(NOT CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+    message(WARNING "Debian's libmeshoptimizer on ${CMAKE_SYSTEM_PROCESSOR} may hold fused multiply-adds (arm64's "
+                    "does: lod_normal_map.png then differs). Say -DGLASS_MESHOPTIMIZER_SOURCE=$(bash scripts/debian_source.sh "
+                    "meshoptimizer), as scripts/setup.sh does.")
+  endif()
+endif()
 find_package(nlohmann_json REQUIRED)  # Debian's nlohmann-json3-dev (3.11): scene files, traces as JSON
 find_package(PkgConfig REQUIRED)
 # Through pkg-config: Debian's OpenImageIO CMake config names /usr/include/opencv4.
@@ -52,6 +66,7 @@ add_library(glass
   rasterizer/geometry/shapes.cpp
   rasterizer/geometry/simplify.cpp
   rasterizer/geometry/tangents.cpp
+  rasterizer/geometry/tinyobjloader.cpp
   rasterizer/pipeline/debug_break.cpp
   rasterizer/pipeline/render_target.cpp
   rasterizer/pipeline/stats.cpp
@@ -74,17 +89,35 @@ target_include_directories(glass PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE
                                          $<INSTALL_INTERFACE:include/glass>)
 # The depth convention, decided once for everything that links Glass (see math.hpp).
 target_compile_definitions(glass PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE)
-target_link_libraries(glass PUBLIC glm::glm PkgConfig::OpenImageIO PRIVATE $<BUILD_INTERFACE:glass_flags> tinyobjloader::tinyobjloader
-                      TinyGLTF::TinyGLTF meshoptimizer::meshoptimizer nlohmann_json::nlohmann_json)
+# tinyobjloader: Debian's header only (in /usr/include), its implementation compiled into the
+# library (rasterizer/geometry/tinyobjloader.cpp, under Glass's float rules), not its binary.
+target_link_libraries(glass PUBLIC glm::glm PkgConfig::OpenImageIO PRIVATE $<BUILD_INTERFACE:glass_flags>
+                      TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
+if(GLASS_MESHOPTIMIZER_SOURCE)
+  file(GLOB glass_meshoptimizer_sources ${GLASS_MESHOPTIMIZER_SOURCE}/src/*.cpp)
+  if(NOT glass_meshoptimizer_sources OR NOT EXISTS ${GLASS_MESHOPTIMIZER_SOURCE}/src/meshoptimizer.h)
+    message(FATAL_ERROR "GLASS_MESHOPTIMIZER_SOURCE is '${GLASS_MESHOPTIMIZER_SOURCE}': no meshoptimizer source tree (src/meshoptimizer.h) there")
+  endif()
+  target_sources(glass PRIVATE ${glass_meshoptimizer_sources})
+  target_include_directories(glass PRIVATE $<BUILD_INTERFACE:${GLASS_MESHOPTIMIZER_SOURCE}/src>)
+  set_source_files_properties(${glass_meshoptimizer_sources} PROPERTIES COMPILE_OPTIONS "-w")  # its code, its warnings
+  message(STATUS "Glass: meshoptimizer compiled from ${GLASS_MESHOPTIMIZER_SOURCE} (-ffp-contract=off)")
+else()
+  target_link_libraries(glass PRIVATE meshoptimizer::meshoptimizer)
+endif()
 target_compile_options(glass INTERFACE -ffp-contract=off)
 
 # The wide path's instruction set (rasterizer/wide.hpp). Its 8 lanes are one 256-bit AVX2
 # register or two SSE2 ones: the same bits either way (no FMA: -mavx2 does not enable it, and
 # -ffp-contract=off would not contract anyway). "auto" uses AVX2 when the machine that builds
 # has it; "avx2" always (the binaries then need an AVX2 CPU); "baseline" the x86-64 baseline.
+# On aarch64 the option chooses nothing: NEON is ARMv8's baseline, and the wide path always uses
+# it (two 128-bit registers a WFloat; no FMA there either, -ffp-contract=off); the same bits.
 set(GLASS_SIMD "auto" CACHE STRING "Instruction set of the wide path: auto, avx2 or baseline")
 set_property(CACHE GLASS_SIMD PROPERTY STRINGS auto avx2 baseline)
-if(GLASS_SIMD STREQUAL "auto")
+if(GLASS_SIMD STREQUAL "auto" AND NOT CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  set(GLASS_USE_AVX2 OFF)
+elseif(GLASS_SIMD STREQUAL "auto")
   include(CheckCXXSourceRuns)
   check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"avx2\") ? 0 : 1; }" GLASS_HOST_HAS_AVX2)
   set(GLASS_USE_AVX2 ${GLASS_HOST_HAS_AVX2})
@@ -95,7 +128,10 @@ elseif(GLASS_SIMD STREQUAL "baseline")
 else()
   message(FATAL_ERROR "GLASS_SIMD is '${GLASS_SIMD}': say auto, avx2 or baseline")
 endif()
-if(GLASS_USE_AVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "aarch64|arm64|ARM64")
+  # ARMv8's baseline has NEON (128-bit): a WFloat is two NEON registers, whatever GLASS_SIMD says.
+  message(STATUS "Glass: the wide path uses NEON, aarch64's baseline (GLASS_SIMD=${GLASS_SIMD} is for x86-64)")
+elseif(GLASS_USE_AVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   target_compile_options(glass PUBLIC -mavx2)
   message(STATUS "Glass: the wide path uses AVX2 (GLASS_SIMD=${GLASS_SIMD})")
 else()

@@ -82,15 +82,15 @@ inline stdx::simd<T, A> select(const typename stdx::simd<T, A>::mask_type& m, co
 }
 inline WFloat select(const WMask& m, const WFloat& a, const WFloat& b) { return select<float, WFloat::abi_type>(m, a, b); }
 
-// Glass's own all_of, any_of and none_of, for one lane (a bool) and for 8 (a mask of any element
-// type converts to WMask); declared here only. (Not `using stdx::all_of`: libc++ declares an
-// all_of(bool) of its own there, which would clash with the first.)
+// all_of, any_of and none_of: Glass's own for one lane (a bool), declared here only, and the
+// lane type's for 8 (std::experimental's or the portable type's). libc++'s <experimental/simd>,
+// whose all_of(bool) would clash with Glass's, is never used: the portable type stands in for it.
 inline bool any_of(bool m) { return m; }
 inline bool all_of(bool m) { return m; }
 inline bool none_of(bool m) { return !m; }
-inline bool any_of(const WMask& m) { return stdx::any_of(m); }
-inline bool all_of(const WMask& m) { return stdx::all_of(m); }
-inline bool none_of(const WMask& m) { return stdx::none_of(m); }
+using stdx::all_of;
+using stdx::any_of;
+using stdx::none_of;
 
 
 // Conversions, each the C++ conversion per lane (float(d) rounds to nearest, int(f) truncates).

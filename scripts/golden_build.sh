@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # The golden images from another build of Glass: another compiler (GCC 11), the portable lane
 # type (GLASS_LANES=portable), another machine (aarch64 under qemu-user). Configures build/NAME
-# with the CMake options given (Release, GLASS_WERROR as the environment says, only the library
-# and the test programs that render the golden scenes), builds those programs, runs their golden
-# comparisons and checks that every render is images/golden's file, byte for byte.
+# with the CMake options given (Release; GLASS_WERROR as the environment says, ON under CI; only
+# the library and the test programs that render the golden scenes), builds those programs, runs
+# their golden comparisons and checks that every render is images/golden's file, byte for byte.
 # Called by scripts/test.sh (steps 6 to 8).
 #
 #   bash scripts/golden_build.sh gcc11 -DCMAKE_CXX_COMPILER=g++-11
@@ -19,6 +19,7 @@ source scripts/golden_programs.sh  # programs=(...): the test programs that rend
 
 werror="${GLASS_WERROR:-OFF}"
 [ -n "$werror" ] || werror=OFF
+[ "${CI:-}" = "true" ] && werror=ON  # as scripts/setup.sh's build: CI treats warnings as errors
 start=$SECONDS
 cmake -S . -B "build/$name" -DCMAKE_BUILD_TYPE=Release -DGLASS_WERROR="$werror" \
       -DGLASS_BUILD_EXAMPLES=OFF -DGLASS_BUILD_BENCHMARKS=OFF -DGLASS_BUILD_TOOLS=OFF -DGLASS_BUILD_COURSE=OFF "$@" |

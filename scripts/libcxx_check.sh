@@ -10,6 +10,7 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 werror="${GLASS_WERROR:-OFF}"
 [ -n "$werror" ] || werror=OFF
+[ "${CI:-}" = "true" ] && werror=ON  # as scripts/setup.sh's build: CI treats warnings as errors
 start=$SECONDS
 messages=$(cmake -S . -B build/libcxx -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS=-stdlib=libc++ \
                  -DCMAKE_BUILD_TYPE=Release -DGLASS_WERROR="$werror" -DCMAKE_EXPORT_COMPILE_COMMANDS=ON \

@@ -22,7 +22,7 @@ foreach(test IN ITEMS
     stability_tangents_test bad_input_test scene_file_test render_test trace_test counters_test debug_views_test
     glass_cli_test gdb_test rasterize_scanline_test tiles_test accuracy_cost_test allocation_test
     glass_math_test rasterize_quads_test wide_fragment_test settings_table_test pbr_test
-    file_materials_test)
+    file_materials_test wide_portable_test)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${test}.cpp)
     glass_test(${test})
   endif()

@@ -40,7 +40,7 @@ namespace {
 // by perf). A small target is better left in the cache for the draw that follows (the
 // accuracy report's 640x360 frames read back after their draw took twice as long after a
 // streaming clear). The values stored are the same either way.
-void fill_16_bytes(float* begin, float* end, const float (&value)[4], bool stream) {
+void fill_16_bytes(float* begin, float* end, const float (&value)[4], [[maybe_unused]] bool stream) {  // unused without SSE2
 #if defined(__SSE2__)
   if (stream && reinterpret_cast<std::uintptr_t>(begin) % 16 == 0) {
     const __m128 v = _mm_loadu_ps(value);
