@@ -1,8 +1,6 @@
 #include "image.hpp"
 
 #include <OpenImageIO/imageio.h>
-#include <fcntl.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -17,6 +15,7 @@
 #include <system_error>
 
 #include "error.hpp"
+#include "platform.hpp"
 
 namespace glass {
 
@@ -227,7 +226,7 @@ void write_pixels(const std::filesystem::path& path, int width, int height, cons
   std::string tmp_name(1, '.');
   tmp_name += path.stem().string();
   tmp_name += ".tmp";
-  tmp_name += std::to_string(::getpid());
+  tmp_name += std::to_string(detail::process_id());
   tmp_name += '-';
   tmp_name += std::to_string(counter++);
   tmp_name += path.extension().string();
@@ -240,9 +239,8 @@ void write_pixels(const std::filesystem::path& path, int width, int height, cons
   };
   // Created here first for the system's reason when it cannot be (a read-only or full disk,
   // no permission); OpenImageIO's own message would not say. OpenImageIO then rewrites it.
-  if (const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666); fd >= 0) {
+  if (detail::create_empty_file(tmp)) {
     created = true;
-    ::close(fd);
   } else {
     fail("cannot create the temporary file " + quoted(tmp) + " beside it: " + std::strerror(errno));
   }

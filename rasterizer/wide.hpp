@@ -25,21 +25,44 @@
 // -ffp-contract=off (no fused multiply-add) and no -ffast-math (no approximate reciprocal or
 // square root). With AVX2 (the GLASS_SIMD build option, CMakeLists.txt) a WFloat is one
 // 256-bit register; on the x86-64 baseline it is two SSE registers: the same bits either way.
+//
+// Where the standard library has no usable <experimental/simd> (libc++ 14's is declarations
+// only, MSVC has none), wide_portable.hpp stands in: the same names, each operation lane by
+// lane, so the same bits. The build chooses at configure time (GLASS_LANES, CMakeLists.txt,
+// which says which in a message) and defines GLASS_PORTABLE_LANES; without the build, libstdc++
+// gets std::experimental::simd and any other library the portable type. Nothing outside this
+// file names std::experimental: stdx below is whichever of the two the build chose.
 #pragma once
 
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <experimental/simd>
 #include <tuple>
 #include <type_traits>
+
+#ifndef GLASS_PORTABLE_LANES
+#if defined(__GLIBCXX__) && __has_include(<experimental/simd>)
+#define GLASS_PORTABLE_LANES 0
+#else
+#define GLASS_PORTABLE_LANES 1
+#endif
+#endif
+#if GLASS_PORTABLE_LANES
+#include "wide_portable.hpp"
+#else
+#include <experimental/simd>
+#endif
 
 #include "math.hpp"
 
 namespace glass {
 
+#if GLASS_PORTABLE_LANES
+namespace stdx = portable_simd;
+#else
 namespace stdx = std::experimental;
+#endif
 
 inline constexpr int kWideLanes = 8;  // two 2x2 quads side by side: a 4x2 block of pixels
 using WFloat = stdx::fixed_size_simd<float, kWideLanes>;
@@ -60,6 +83,9 @@ inline stdx::simd<T, A> select(const typename stdx::simd<T, A>::mask_type& m, co
 }
 inline WFloat select(const WMask& m, const WFloat& a, const WFloat& b) { return select<float, WFloat::abi_type>(m, a, b); }
 
+// all_of, any_of and none_of: Glass's own for one lane (a bool), declared here only, and the
+// lane type's for 8 (std::experimental's or the portable type's). libc++'s <experimental/simd>,
+// whose all_of(bool) would clash with Glass's, is never used: the portable type stands in for it.
 inline bool any_of(bool m) { return m; }
 inline bool all_of(bool m) { return m; }
 inline bool none_of(bool m) { return !m; }
@@ -84,6 +110,21 @@ using lane_of = std::conditional_t<std::is_arithmetic_v<F>, T, stdx::fixed_size_
 inline float lane(const WFloat& w, int i) { return w[std::size_t(i)]; }
 inline WFloat load_lanes(const float* p) { return WFloat(p, stdx::element_aligned); }
 inline void store_lanes(const WFloat& w, float* p) { w.copy_to(p, stdx::element_aligned); }
+
+// std::bit_cast lane by lane (a double's bits as a std::uint64_t, and back): a copy of the
+// object's bytes, both types holding their 8 lanes in order and nothing else (hence the
+// static_assert; memcpy rather than std::bit_cast, which the TS's simd, not formally trivially
+// copyable, does not take). The Parallelism TS alone: libstdc++ 12's __proposed::simd_bit_cast
+// is an extension that GCC 11 and libc++ lack. GCC compiles the copy away: pow, log2 and exp2
+// (glass_math.hpp) run as fast as with simd_bit_cast under AVX2, faster with SSE2 alone.
+template <class To, class From>
+[[gnu::always_inline]] inline To bit_cast_lanes(const From& x) {
+  static_assert(To::size() == From::size() && sizeof(To) == sizeof(From) &&
+                sizeof(typename To::value_type) * To::size() == sizeof(To));
+  To to;
+  std::memcpy(static_cast<void*>(&to), static_cast<const void*>(&x), sizeof to);
+  return to;
+}
 
 
 // GLSL's vectors over 8 lanes: WVec3 is what glm::vec3 is, lane by lane, and each function
