@@ -124,21 +124,23 @@ class QuadPacker {
     waiting_ = !waiting_;
   }
   void finish() {
-    if (waiting_) shade_(pending_);
+    if (waiting_) {  // shaded alone: its other half holds copies of its lanes, as uncovered helpers
+      pending_.quad[1] = pending_.quad[0];
+      for (auto& e : pending_.edge)
+        for (const int lane : {0, 1, 4, 5}) e[std::size_t(lane + 2)] = e[std::size_t(lane)];
+      shade_(pending_);
+    }
     waiting_ = false;
   }
 
  private:
-  // Quad `from` of b into pending_'s quad `to`: its origin, coverage and lanes' edge values. Into
-  // quad 0, it also fills quad 1 as uncovered helpers, so that a quad shaded alone has no stale lanes.
+  // Quad `from` of b into pending_'s quad `to`: its origin, coverage and lanes' edge values.
   void move_quad(const QuadBlock& b, int from, int to) {
     const std::uint32_t covered = (b.covered & kQuadLanes[from]) >> (2 * from);  // as quad 0's lanes
-    for (int q = to; q < 2; ++q) {
-      pending_.quad[std::size_t(q)] = b.quad[std::size_t(from)];
-      for (int i = 0; i < 3; ++i)
-        for (const int lane : {0, 1, 4, 5})
-          pending_.edge[std::size_t(i)][std::size_t(lane + 2 * q)] = b.edge[std::size_t(i)][std::size_t(lane + 2 * from)];
-    }
+    pending_.quad[std::size_t(to)] = b.quad[std::size_t(from)];
+    for (int i = 0; i < 3; ++i)
+      for (const int lane : {0, 1, 4, 5})
+        pending_.edge[std::size_t(i)][std::size_t(lane + 2 * to)] = b.edge[std::size_t(i)][std::size_t(lane + 2 * from)];
     pending_.covered = to == 0 ? covered : pending_.covered | covered << 2;
   }
   Shade& shade_;
