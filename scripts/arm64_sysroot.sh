@@ -16,7 +16,7 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 source scripts/private_apt.sh
 
 # What the library and the golden test programs link against (their dependencies follow).
-packages=(libc6-dev libstdc++-12-dev libopenimageio-dev libgtest-dev libtinyobjloader-dev libtinygltf-dev
+packages=(libc6-dev libstdc++-12-dev libopenimageio-dev libgtest-dev libgmock-dev libtinyobjloader-dev libtinygltf-dev
           nlohmann-json3-dev libglm-dev)
 cache=${GLASS_CACHE:-$HOME/.cache/glass}/arm64
 recipe=2  # raised when what this script does to the packages changes
