@@ -92,7 +92,7 @@ void fill_16_bytes(float* begin, float* end, const float (&value)[4], [[maybe_un
 
 // Fills [begin, end) (a multiple of 4 bytes) with copies of the 4 bytes at `value`, streaming
 // as fill_16_bytes does (an 8-bit 1080p target is 8 MB).
-void fill_4_bytes(std::uint8_t* begin, std::uint8_t* end, const std::uint8_t (&value)[4], bool stream) {
+void fill_4_bytes(std::uint8_t* begin, std::uint8_t* end, const std::uint8_t (&value)[4], [[maybe_unused]] bool stream) {  // unused without SSE2
 #if defined(__SSE2__)
   if (stream && reinterpret_cast<std::uintptr_t>(begin) % 16 == 0) {
     std::uint32_t word;
