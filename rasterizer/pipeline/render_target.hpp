@@ -16,6 +16,7 @@
 // naming the format, on the other.
 #pragma once
 
+#include <bit>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -123,10 +124,17 @@ class RenderTarget {
  private:
   std::size_t index(int x, int y) const { return std::size_t(y) * std::size_t(width()) + std::size_t(x); }
   // One 8-bit pixel, encoded by the tables (one load and one comparison a channel, no pow) and
-  // stored as one 4-byte word.
+  // stored as one 4-byte word, put together in a register: four byte stores to an array and a
+  // 4-byte load of it would wait for the stores (a failed store forward, a dozen cycles a pixel).
   void write_srgb8(int x, int y, float r, float g, float b, float a) {
-    const std::uint8_t p[4] = {srgb8_->encode(r), srgb8_->encode(g), srgb8_->encode(b), encode_unorm8(a)};
-    std::memcpy(&color8_.bytes[4 * index(x, y)], p, 4);
+    std::uint8_t* p = &color8_.bytes[4 * index(x, y)];
+    if constexpr (std::endian::native == std::endian::little) {
+      const std::uint32_t word = std::uint32_t(srgb8_->encode(r)) | std::uint32_t(srgb8_->encode(g)) << 8 |
+                                 std::uint32_t(srgb8_->encode(b)) << 16 | std::uint32_t(encode_unorm8(a)) << 24;
+      std::memcpy(p, &word, 4);
+    } else {
+      p[0] = srgb8_->encode(r), p[1] = srgb8_->encode(g), p[2] = srgb8_->encode(b), p[3] = encode_unorm8(a);
+    }
   }
   [[noreturn]] void wrong_format(const char* what) const;
 
