@@ -3,7 +3,10 @@
 // the candidate-pixel bounds, and the small integer helpers they rest on.
 #include <cmath>
 #include <limits>
+#include <bit>
 #include <cstring>
+#include <span>
+#include <vector>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -312,6 +315,117 @@ TEST(Setup, FanWindingCoversABowTieByItsWindingNumber) {
   EXPECT_GT(overlap, 10);
   EXPECT_GT(kept[0], 10);
   EXPECT_GT(kept[1], 10);
+}
+
+// draw() sets up a triangle of three vertices inside the clip volume from their snap_vertex
+// (window position, depth and 1/w computed once per vertex) and reads its varyings only after
+// culling; every other triangle goes through assembly, rescaling and clipping. The same input
+// triangles through set_up_primitive with every vertex marked not simple (the whole path) must
+// emit the same triangles, field for field and bit for bit, and count the same statistics.
+struct ThreeVaryings {
+  float u = 0, v = 0, w = 0;
+};
+
+template <int N>
+void expect_same_triangle(const Triangle<N>& a, const Triangle<N>& b, std::size_t i) {
+  EXPECT_EQ(a.window, b.window) << "triangle " << i;
+  for (int e = 0; e < 3; ++e) {
+    const auto &x = a.edges[std::size_t(e)], &y = b.edges[std::size_t(e)];
+    EXPECT_TRUE(x.a == y.a && x.b == y.b && x.c == y.c && x.min_inside == y.min_inside) << "triangle " << i;
+  }
+  EXPECT_EQ(a.area2, b.area2) << "triangle " << i;
+  EXPECT_EQ(std::bit_cast<std::uint32_t>(a.inv_area2), std::bit_cast<std::uint32_t>(b.inv_area2)) << "triangle " << i;
+  EXPECT_EQ(0, std::memcmp(a.z.data(), b.z.data(), sizeof a.z)) << "triangle " << i;
+  EXPECT_EQ(0, std::memcmp(a.q.data(), b.q.data(), sizeof a.q)) << "triangle " << i;
+  EXPECT_EQ(0, std::memcmp(&a.varyings, &b.varyings, sizeof a.varyings)) << "triangle " << i;
+  EXPECT_EQ(0, std::memcmp(&a.varying_deltas, &b.varying_deltas, sizeof a.varying_deltas)) << "triangle " << i;
+  EXPECT_EQ(0, std::memcmp(a.z_deltas.data(), b.z_deltas.data(), sizeof a.z_deltas)) << "triangle " << i;
+  EXPECT_EQ(0, std::memcmp(&a.provoking, &b.provoking, sizeof a.provoking)) << "triangle " << i;
+  EXPECT_EQ(a.front_facing, b.front_facing) << "triangle " << i;
+  EXPECT_EQ(a.bounds, b.bounds) << "triangle " << i;
+}
+
+TEST(SetUpPrimitive, SnappedVerticesGiveTheWholePathsTriangles) {
+  constexpr int N = 3;
+  std::mt19937 rng(20261224);
+  const Rect viewport{0, 0, 97, 61};
+  const glass::ClipPlanes planes = glass::make_clip_planes(glass::guard_band(viewport.width()), glass::guard_band(viewport.height()));
+  // Vertices mostly in view, some tiny (a triangle of sub-pixel size), some beyond the guard band,
+  // behind the eye, with w below 2^-32, or not finite: both paths and the line between them.
+  std::uniform_real_distribution<float> unit(-1.2f, 1.2f), small(-0.02f, 0.02f), depth(-0.1f, 1.1f);
+  std::uniform_int_distribution<int> kind(0, 19);
+  std::vector<glass::VertexOut<ThreeVaryings>> shaded;
+  for (int i = 0; i < 3000; ++i) {
+    vec4 p{unit(rng), unit(rng), depth(rng), 1 + 0.5f * unit(rng)};
+    switch (kind(rng)) {
+      case 0: p.x *= 1e6f; break;                           // far beyond the guard band
+      case 1: p.w = -p.w; break;                            // behind the eye
+      case 2: p.w = 0x1p-40f, p.x *= 0x1p-40f, p.y *= 0x1p-40f, p.z = 0x1p-41f; break;  // rescaled
+      case 3: p.y = std::numeric_limits<float>::quiet_NaN(); break;
+      case 4: p.w = std::numeric_limits<float>::infinity(); break;
+      default: break;
+    }
+    shaded.push_back({p, {unit(rng), unit(rng), unit(rng)}});
+  }
+  std::vector<std::uint32_t> indices;
+  std::uniform_int_distribution<std::uint32_t> any(0, std::uint32_t(shaded.size() - 1));
+  for (int t = 0; t < 6000; ++t) {
+    const std::uint32_t a = any(rng);
+    indices.push_back(a);
+    if (t % 3 == 0) {  // a small triangle near vertex a: sub-pixel to a few pixels
+      for (int k = 0; k < 2; ++k) {
+        glass::VertexOut<ThreeVaryings> near = shaded[a];
+        near.clip_position.x += small(rng) * near.clip_position.w;
+        near.clip_position.y += small(rng) * near.clip_position.w;
+        indices.push_back(std::uint32_t(shaded.size()));
+        shaded.push_back(near);
+      }
+    } else {
+      indices.push_back(any(rng));
+      indices.push_back(any(rng));
+    }
+  }
+  std::vector<glass::SnappedVertex> snapped, whole(shaded.size());  // whole: every vertex not simple
+  for (const auto& v : shaded) snapped.push_back(glass::snap_vertex(v.clip_position, planes, viewport, glass::kSubpixelBits));
+  std::size_t simple_triangles = 0;
+  for (std::size_t t = 0; t < indices.size() / 3; ++t)
+    simple_triangles += snapped[indices[3 * t]].simple && snapped[indices[3 * t + 1]].simple && snapped[indices[3 * t + 2]].simple;
+  EXPECT_GT(simple_triangles, indices.size() / 3 / 4);  // both paths are tried
+  EXPECT_LT(simple_triangles, indices.size() / 3);
+  for (const Cull cull : {Cull::none, Cull::back, Cull::front}) {
+    struct Emitted {
+      Triangle<N> t;
+      int fan;
+      bool clipped, winding;
+    };
+    const auto run = [&](const std::vector<glass::SnappedVertex>& s, std::vector<std::vector<Emitted>>& out) {
+      glass::DrawStats stats;
+      out.assign(indices.size() / 3, {});
+      for (std::size_t t = 0; t < out.size(); ++t)
+        glass::set_up_primitive(shaded, std::span<const glass::SnappedVertex>(s), indices, t, planes, viewport, cull,
+                                glass::kSubpixelBits, stats,
+                                [&](const Triangle<N>& tri, int fan, bool clipped, const glass::FanWinding* w) {
+                                  out[t].push_back({tri, fan, clipped, w != nullptr});
+                                });
+      return stats;
+    };
+    std::vector<std::vector<Emitted>> fast, slow;
+    const glass::DrawStats fast_stats = run(snapped, fast), slow_stats = run(whole, slow);
+    EXPECT_EQ(fast_stats, slow_stats);
+    EXPECT_GT(fast_stats.triangles_rasterized, 100u);
+    std::size_t emitted = 0;
+    for (std::size_t t = 0; t < fast.size(); ++t) {
+      ASSERT_EQ(fast[t].size(), slow[t].size()) << "triangle " << t;
+      for (std::size_t k = 0; k < fast[t].size(); ++k, ++emitted) {
+        expect_same_triangle(fast[t][k].t, slow[t][k].t, t);
+        EXPECT_EQ(fast[t][k].fan, slow[t][k].fan);
+        EXPECT_EQ(fast[t][k].clipped, slow[t][k].clipped);
+        EXPECT_EQ(fast[t][k].winding, slow[t][k].winding);
+      }
+    }
+    EXPECT_GT(emitted, 100u);
+    EXPECT_LT(emitted, fast_stats.triangles_rasterized);  // some fell between pixel centres, not emitted
+  }
 }
 
 }  // namespace

@@ -93,13 +93,39 @@ int fan_apex(const ClipPolygon<N>& polygon, const Rect& viewport, int subpixel_b
 }
 
 // Primitive assembly, clipping and setup of input triangle i: calls emit(t, fan, clipped, winding)
-// for each triangle of the clipped polygon's fan that setup keeps (winding: null, or the
-// polygon's FanWinding, which the fan's pixels go through).
+// for each triangle of the clipped polygon's fan that setup keeps and whose bounds hold a pixel
+// centre (winding: null, or the polygon's FanWinding, which the fan's pixels go through).
+// `snapped` holds snap_vertex of each shaded vertex: a triangle of three simple vertices (nearly
+// every one of a mesh in view) sets up from them, and its varyings are read only once it is
+// known to face the right way and to hold a pixel centre; the others take assembly, rescaling
+// and clipping. Both give the same triangle, bit for bit.
 template <class V, class Emit>
-void set_up_primitive(const std::vector<VertexOut<V>>& shaded, std::span<const std::uint32_t> indices, std::size_t i,
-                      const ClipPlanes& planes, const Rect& viewport, Cull cull, int subpixel_bits, DrawStats& stats,
-                      Emit&& emit) {
+void set_up_primitive(const std::vector<VertexOut<V>>& shaded, std::span<const SnappedVertex> snapped,
+                      std::span<const std::uint32_t> indices, std::size_t i, const ClipPlanes& planes,
+                      const Rect& viewport, Cull cull, int subpixel_bits, DrawStats& stats, Emit&& emit) {
   constexpr int N = varying_count<V>;
+  const std::uint32_t i0 = indices[3 * i], i1 = indices[3 * i + 1], i2 = indices[3 * i + 2];
+  if (snapped[i0].simple && snapped[i1].simple && snapped[i2].simple) [[likely]] {
+    ++stats.triangles_in;
+    Triangle<N> t;
+    const SnappedVertex* v[3] = {&snapped[i0], &snapped[i1], &snapped[i2]};
+    for (int k = 0; k < 3; ++k) {
+      t.window[std::size_t(k)] = {v[k]->window[0], v[k]->window[1]};
+      t.z[std::size_t(k)] = v[k]->z;
+      t.q[std::size_t(k)] = v[k]->q;
+    }
+    bool swapped = false;
+    const SetupResult setup = setup_geometry(t, cull, swapped);
+    if (setup == SetupResult::culled) ++stats.triangles_culled;
+    if (setup == SetupResult::zero_area) ++stats.triangles_zero_area;
+    if (setup != SetupResult::ok) return;
+    ++stats.triangles_rasterized;
+    if (t.bounds.empty()) return;  // between pixel centres: the rasterizer would find none
+    const Floats<N> a = to_floats(shaded[i0].varyings);
+    setup_varyings(t, a, to_floats(shaded[i1].varyings), to_floats(shaded[i2].varyings), a, swapped);
+    emit(t, 0, false, nullptr);
+    return;
+  }
   auto corners = assemble_triangle(shaded, indices, i);  // primitive assembly
   ++stats.triangles_in;
   if (!is_finite(corners[0].position) || !is_finite(corners[1].position) || !is_finite(corners[2].position)) {
@@ -127,6 +153,7 @@ void set_up_primitive(const std::vector<VertexOut<V>>& shaded, std::span<const s
     if (setup == SetupResult::zero_area) ++stats.triangles_zero_area;
     if (setup != SetupResult::ok) continue;
     ++stats.triangles_rasterized;
+    if (t.bounds.empty()) continue;  // between pixel centres: the rasterizer would find none
     emit(t, k - 1, clipped == ClipResult::clipped, winding ? &*winding : nullptr);
   }
 }
@@ -254,11 +281,17 @@ DrawStats draw(RenderTarget& target, std::span<const Vertex> vertices, std::span
   DrawStats stats;
 
   // vertex stage, into memory kept from this thread's last draw with these varyings (tiles.hpp)
+  // and each vertex snapped to the window (setup.hpp's snap_vertex), kept as well
   auto& shaded = kept_for_next_draw<std::vector<VertexOut<V>>>();
-  run_vertex_stage(vertices, shader, threads, shaded);
+  auto& snapped = kept_for_next_draw<std::vector<SnappedVertex>>();
+  snapped.resize(vertices.size());
+  run_vertex_stage(vertices, shader, threads, shaded, [&](std::size_t v, const VertexOut<V>& out) {
+    snapped[v] = snap_vertex(out.clip_position, planes, viewport, options.subpixel_bits);
+  });
   stats.vertices_shaded = shaded.size();
   const auto set_up = [&](std::size_t i, DrawStats& s, auto&& emit) {  // assemble, clip, set up
-    set_up_primitive(shaded, indices, i, planes, viewport, options.cull, options.subpixel_bits, s, emit);
+    set_up_primitive(shaded, std::span<const SnappedVertex>(snapped), indices, i, planes, viewport, options.cull,
+                     options.subpixel_bits, s, emit);
   };
   const bool wide = takes_wide_path<Shader>(options, threads);
   const auto shade = [&](const SetUpTriangle<N>& t, const Rect& rect, DrawStats& s) {  // rasterize, shade, write

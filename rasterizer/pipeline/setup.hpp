@@ -8,6 +8,7 @@
 // edge can disagree about a pixel on it.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -163,6 +164,77 @@ inline std::array<std::int64_t, 2> snap_to_window(const vec4& p, const Rect& vie
   return {snap_to_subpixels(x, subpixel_bits), snap_to_subpixels(y, subpixel_bits)};
 }
 
+// What setup needs of one vertex, computed once per vertex of a draw (snap_vertex), since a
+// vertex of a mesh is shared by about six triangles: its snapped window position, depth and 1/w,
+// exactly as setup_triangle computes them, and whether a triangle of three such vertices is
+// drawn as it is. For the 6.5M-triangle sphere that halves the divides and the snaps.
+struct SnappedVertex {
+  std::array<std::int32_t, 2> window{};  // snapped, in 1/256 pixel (inside the guard band: 28 bits)
+  float z = 0, q = 0;                    // window depth z/w in [0, 1], and 1/w
+  // Finite, inside every clip plane, and w >= 2^-32: a triangle of three such vertices is not
+  // rescaled (rescale_tiny_w leaves it), not clipped, and sets up from these values alone.
+  bool simple = false;
+};
+
+inline constexpr float kRescaledBelowW = 0x1p-32f;  // rescale_tiny_w scales a triangle whose |w| are all below this
+
+// The clip-space point p's window depth and 1/w, as setup stores them.
+inline float window_depth(const vec4& p) { return float(std::clamp(double(p.z) * (1.0 / double(p.w)), 0.0, 1.0)); }
+inline float inverse_w(const vec4& p) { return float(1.0 / double(p.w)); }
+
+inline SnappedVertex snap_vertex(const vec4& p, const ClipPlanes& planes, const Rect& viewport, int subpixel_bits) {
+  SnappedVertex s;
+  s.simple = std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && std::isfinite(p.w) &&
+             p.w >= kRescaledBelowW && outcode(planes, p) == 0;
+  if (!s.simple) return s;  // its triangles take the whole path: assembly, rescaling, clipping, setup
+  const auto w = snap_to_window(p, viewport, subpixel_bits);
+  s.window = {std::int32_t(w[0]), std::int32_t(w[1])};
+  s.z = window_depth(p);
+  s.q = inverse_w(p);
+  return s;
+}
+
+// Setup's first half, from the vertices' window positions, depths and 1/w in t.window, t.z and
+// t.q: the area, face culling and zero-area rejection, the winding made positive, the edges and
+// the bounds. `swapped` says whether vertices 1 and 2 traded places, for setup_varyings.
+template <int N>
+SetupResult setup_geometry(Triangle<N>& t, Cull cull, bool& swapped) {
+  const auto& w = t.window;
+  t.area2 = (w[1][0] - w[0][0]) * (w[2][1] - w[0][1]) - (w[2][0] - w[0][0]) * (w[1][1] - w[0][1]);
+  if (t.area2 == 0) return SetupResult::zero_area;
+  // Counter-clockwise in NDC (y up) is clockwise on screen (y down): negative area here.
+  t.front_facing = t.area2 < 0;
+  if ((cull == Cull::back && !t.front_facing) || (cull == Cull::front && t.front_facing)) return SetupResult::culled;
+  swapped = t.area2 < 0;
+  if (swapped) {  // rasterize every triangle with positive area: swap b and c
+    std::swap(t.window[1], t.window[2]);
+    std::swap(t.z[1], t.z[2]);
+    std::swap(t.q[1], t.q[2]);
+    t.area2 = -t.area2;
+  }
+  t.inv_area2 = float(1.0 / double(t.area2));
+  for (int i = 0; i < 2; ++i) t.z_deltas[i] = t.z[i + 1] - t.z[0];
+  t.edges = make_edges(t.window);
+  // Pixel x is a candidate when its centre, x·256 + 128, lies in [min, max].
+  const auto lo = [](std::int64_t m) { return int(floor_div(m - kSubpixelScale / 2 + kSubpixelScale - 1, kSubpixelScale)); };
+  const auto hi = [](std::int64_t m) { return int(floor_div(m - kSubpixelScale / 2, kSubpixelScale)) + 1; };
+  t.bounds = {lo(std::min({w[0][0], w[1][0], w[2][0]})), lo(std::min({w[0][1], w[1][1], w[2][1]})),
+              hi(std::max({w[0][0], w[1][0], w[2][0]})), hi(std::max({w[0][1], w[1][1], w[2][1]}))};
+  return SetupResult::ok;
+}
+
+// Setup's second half: the varyings of vertices a, b and c (in setup_geometry's order once
+// `swapped` is applied), their deltas, and the provoking vertex's for flat interpolation.
+template <int N>
+void setup_varyings(Triangle<N>& t, const std::type_identity_t<Floats<N>>& a, const std::type_identity_t<Floats<N>>& b,
+                    const std::type_identity_t<Floats<N>>& c, const std::type_identity_t<Floats<N>>& provoking,
+                    bool swapped) {
+  t.varyings = {a, swapped ? c : b, swapped ? b : c};
+  t.provoking = provoking;
+  for (int i = 0; i < 2; ++i)
+    for (int k = 0; k < N; ++k) t.varying_deltas[i][k] = t.varyings[i + 1][k] - t.varyings[0][k];
+}
+
 // Sets up the triangle (a, b, c), already clipped, with `provoking` the original
 // triangle's first vertex. The winding is the one the vertex stage produced. Vertices snap
 // to 1/2^subpixel_bits pixel (DrawOptions::subpixel_bits; 8, the default, is 1/256).
@@ -174,38 +246,14 @@ SetupResult setup_triangle(const ClipVertex<N>& a, const ClipVertex<N>& b, const
   for (int i = 0; i < 3; ++i) {
     const vec4& p = v[i]->position;
     GLASS_DCHECK(p.w >= kMinW, "clip w = " + std::to_string(p.w) + ": the clipper let through a vertex behind the eye");
-    const double inv_w = 1.0 / double(p.w);
     t.window[i] = snap_to_window(p, viewport, subpixel_bits);
-    t.z[i] = float(std::clamp(double(p.z) * inv_w, 0.0, 1.0));
-    t.q[i] = float(inv_w);
-    t.varyings[i] = v[i]->varyings;
+    t.z[i] = window_depth(p);
+    t.q[i] = inverse_w(p);
   }
-  t.provoking = provoking;
-  const auto& w = t.window;
-  t.area2 = (w[1][0] - w[0][0]) * (w[2][1] - w[0][1]) - (w[2][0] - w[0][0]) * (w[1][1] - w[0][1]);
-  if (t.area2 == 0) return SetupResult::zero_area;
-  // Counter-clockwise in NDC (y up) is clockwise on screen (y down): negative area here.
-  t.front_facing = t.area2 < 0;
-  if ((cull == Cull::back && !t.front_facing) || (cull == Cull::front && t.front_facing)) return SetupResult::culled;
-  if (t.area2 < 0) {  // rasterize every triangle with positive area: swap b and c
-    std::swap(t.window[1], t.window[2]);
-    std::swap(t.z[1], t.z[2]);
-    std::swap(t.q[1], t.q[2]);
-    std::swap(t.varyings[1], t.varyings[2]);
-    t.area2 = -t.area2;
-  }
-  t.inv_area2 = float(1.0 / double(t.area2));
-  for (int i = 0; i < 2; ++i) {
-    t.z_deltas[i] = t.z[i + 1] - t.z[0];
-    for (int k = 0; k < N; ++k) t.varying_deltas[i][k] = t.varyings[i + 1][k] - t.varyings[0][k];
-  }
-  t.edges = make_edges(t.window);
-  // Pixel x is a candidate when its centre, x·256 + 128, lies in [min, max].
-  const auto lo = [](std::int64_t m) { return int(floor_div(m - kSubpixelScale / 2 + kSubpixelScale - 1, kSubpixelScale)); };
-  const auto hi = [](std::int64_t m) { return int(floor_div(m - kSubpixelScale / 2, kSubpixelScale)) + 1; };
-  t.bounds = {lo(std::min({w[0][0], w[1][0], w[2][0]})), lo(std::min({w[0][1], w[1][1], w[2][1]})),
-              hi(std::max({w[0][0], w[1][0], w[2][0]})), hi(std::max({w[0][1], w[1][1], w[2][1]}))};
-  return SetupResult::ok;
+  bool swapped = false;
+  const SetupResult r = setup_geometry(t, cull, swapped);
+  if (r == SetupResult::ok) setup_varyings(t, a.varyings, b.varyings, c.varyings, provoking, swapped);
+  return r;
 }
 
 }  // namespace glass

@@ -18,7 +18,7 @@ struct DrawStats {
   std::uint64_t triangles_clipped = 0;       // cut by a clip plane (near, far, guard band)
   std::uint64_t triangles_culled = 0;        // dropped by Cull::back / Cull::front
   std::uint64_t triangles_zero_area = 0;     // dropped: no area once snapped to the pixel grid
-  std::uint64_t triangles_rasterized = 0;    // handed to the rasterizer
+  std::uint64_t triangles_rasterized = 0;    // kept by setup (one whose bounds hold no pixel centre is not walked)
   std::uint64_t fragments_generated = 0;     // pixel centres covered
   std::uint64_t fragments_depth_passed = 0;  // passed the depth test (all, without one)
   std::uint64_t fragments_shaded = 0;        // fragment() calls
