@@ -281,7 +281,10 @@ inline WMask isnan(const WFloat& v) { return stdx::isnan(v); }
 inline WMask isinf(const WFloat& v) { return stdx::isinf(v); }
 inline WFloat sqrt(const WFloat& v) { return stdx::sqrt(v); }
 inline WDouble sqrt(const WDouble& v) { return stdx::sqrt(v); }
-inline WFloat floor(const WFloat& v) { return stdx::floor(v); }
+// floor in lanes, with floor(−0) = −0 as std::floor (the scalar path's) gives it: libstdc++ 12's
+// stdx::floor without SSE4.1's roundps (GLASS_SIMD=baseline) returns +0 for −0, and u − floor(u)
+// (repeat wrapping) then has the other sign of zero. ±0 is its own floor, so it is kept as it is.
+inline WFloat floor(const WFloat& v) { return select(v == 0.0f, v, stdx::floor(v)); }
 inline vec2 select(bool m, const vec2& a, const vec2& b) { return m ? a : b; }
 inline vec3 select(bool m, const vec3& a, const vec3& b) { return m ? a : b; }
 inline vec4 select(bool m, const vec4& a, const vec4& b) { return m ? a : b; }

@@ -388,4 +388,13 @@ TEST(GlassMath, WideLanesAreIndependent) {
   }
 }
 
+// floor in lanes is std::floor, bit for bit, ±0 included: without SSE4.1 (GLASS_SIMD=baseline)
+// libstdc++'s stdx::floor gives +0 for −0, which wide.hpp's floor mends.
+TEST(GlassMath, WideFloorIsStdFloorBitForBit) {
+  alignas(32) const float xs[8] = {-0.0f, 0.0f, -0.5f, -kMinDenormal, kNaN, -kInf, 8388607.5f, -2.5f};
+  alignas(32) float f[8];
+  glass::store_lanes(glass::floor(glass::load_lanes(xs)), f);
+  for (int i = 0; i < 8; ++i) EXPECT_SAME(f[i], std::floor(xs[i])) << i;
+}
+
 }  // namespace
