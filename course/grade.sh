@@ -2,6 +2,7 @@
 # Grades one hand-in with one command:
 #
 #   bash course/grade.sh 01_coverage path/to/student.cpp [--json results.json] [--out DIR] [--time-limit S]
+#                        [--hidden-seed-file FILE]
 #   bash course/grade.sh --build-only 01_coverage     # install Glass and build the grader (Gradescope's setup)
 #
 # builds the assignment's grader and, from that file, the student's program, and runs the grader
@@ -12,15 +13,19 @@
 # messages, and with --json a results.json that says so), 2 for a bad command line, 3 when the
 # grader itself cannot be built (Glass's install, the compiler, CMake: not the student's fault).
 #
+# The hidden checks' cases come from the number in FILE (the autograder zip's hidden_seed), else
+# from one the grader draws for this run; this report says only whether each hidden check passed.
+#
 # The graders build against an installed Glass: GLASS_PREFIX (default build/glass-install in
-# this repository, installed here from this tree the first time, about 5 minutes on 2 cores).
+# this repository, installed here from this tree the first time, about 5 minutes on 2 cores,
+# built in GLASS_LIBRARY_BUILD, default build/glass-library, with CXX if set).
 # The graders' build goes to COURSE_BUILD (default build/course); later hand-ins take seconds.
 # The student's file is copied into the build (only when its content changed, whatever its
 # timestamp), so an older file copied over a graded one is compiled again.
 set -euo pipefail
 course="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(dirname "$course")"
-usage() { echo "usage: bash course/grade.sh NN_name student.cpp [--json results.json] [--out DIR] [--time-limit S]" >&2
+usage() { echo "usage: bash course/grade.sh NN_name student.cpp [--json results.json] [--out DIR] [--time-limit S] [--hidden-seed-file FILE]" >&2
           echo "       bash course/grade.sh --build-only NN_name" >&2; exit 2; }
 build_only=""
 if [ "${1:-}" = "--build-only" ]; then build_only=1; shift; fi
@@ -54,12 +59,13 @@ setup_failed() {
 }
 
 prefix="${GLASS_PREFIX:-$root/build/glass-install}"
+library="${GLASS_LIBRARY_BUILD:-$root/build/glass-library}"
 if [ ! -f "$prefix/lib/cmake/glass/glassConfig.cmake" ]; then
   echo "grade.sh: installing Glass (the library alone) into $prefix, once" >&2
-  { cmake -S "$root" -B "$root/build/glass-library" -DCMAKE_BUILD_TYPE=Release -DGLASS_BUILD_TESTS=OFF \
+  { cmake -S "$root" -B "$library" -DCMAKE_BUILD_TYPE=Release -DGLASS_BUILD_TESTS=OFF \
       -DGLASS_BUILD_EXAMPLES=OFF -DGLASS_BUILD_BENCHMARKS=OFF -DGLASS_BUILD_TOOLS=OFF -DGLASS_BUILD_COURSE=OFF &&
-    cmake --build "$root/build/glass-library" --parallel 2 &&
-    cmake --install "$root/build/glass-library" --prefix "$prefix"; } >"$log" 2>&1 || setup_failed "Glass's library did not build or install"
+    cmake --build "$library" --parallel 2 &&
+    cmake --install "$library" --prefix "$prefix"; } >"$log" 2>&1 || setup_failed "Glass's library did not build or install"
 fi
 
 build="${COURSE_BUILD:-$root/build/course}"

@@ -78,14 +78,17 @@ grade="$auto/source/glass/course/grade.sh"
 export COURSE_BUILD="$auto/course-build"
 AUTOGRADER_ROOT="$auto" expect "run_autograder --setup-only in the zip's layout" 0 bash "$auto/source/run_autograder" --setup-only
 cp tests/course/01_coverage_solution.cpp "$auto/submission/student.cpp"
-AUTOGRADER_ROOT="$auto" expect "run_autograder, the reference" 0 bash "$auto/source/run_autograder"
+# Gradescope copies run_autograder to /autograder/run_autograder: the zip's files are then in source/.
+cp "$auto/source/run_autograder" "$auto/run_autograder"
+AUTOGRADER_ROOT="$auto" expect "run_autograder, the reference" 0 bash "$auto/run_autograder"
 cp "$auto/results/results.json" "$grades/gradescope.json"
+cp "$grades/last.log" "$grades/gradescope.log"
 # An older file copied over a graded one (an older timestamp too) is graded, not the old object.
 cp course/01_coverage/student.cpp "$auto/submission/student.cpp"
 touch -d '2001-01-01' "$auto/submission/student.cpp"
 expect "grade.sh, the stub copied over the graded reference with an older timestamp" 1 \
   bash "$grade" 01_coverage "$auto/submission/student.cpp" --out "$grades/stale"
-says "the stale stub" "Score: 0/12"
+says "the stale stub" "Score: 0/17"
 printf '#include "coverage.hpp"\nnamespace student { int edge_function( }\n' >"$grades/broken.cpp"
 expect "grade.sh, a file that does not compile" 1 bash "$grade" 01_coverage "$grades/broken.cpp" --json "$grades/broken.json" --out "$grades/broken"
 says "a file that does not compile" "does not compile"
@@ -105,15 +108,21 @@ says "run_autograder --setup-only without a compiler" "the graders' build did no
 AUTOGRADER_ROOT="$grades/nocompiler" GLASS_SOURCE="$auto/source/glass" \
   expect "run_autograder after a failed setup" 1 bash "$auto/source/run_autograder"
 python3 - "$grades/broken.json" "$grades/gradescope.json" "$grades/included.json" \
-  "$grades/nocompiler/results/results.json" <<'PY'
+  "$grades/nocompiler/results/results.json" "$auto/source/hidden_seed" "$grades/gradescope.log" <<'PY'
 import json, sys
-broken, gradescope, included, nosetup = (json.load(open(p)) for p in sys.argv[1:])
+broken, gradescope, included, nosetup = (json.load(open(p)) for p in sys.argv[1:5])
 full = sum(t["max_score"] for t in gradescope["tests"])
 assert broken["score"] == 0 and "does not compile" in broken["output"], "grade.sh: the broken file's results.json"
 assert gradescope["score"] == full and all(t["status"] == "passed" for t in gradescope["tests"]), \
     f"run_autograder: the reference scored {gradescope['score']} of {full}"
 assert gradescope["stdout_visibility"] == "hidden", "run_autograder: the student's output is visible"
-assert all(t["visibility"] == "visible" and t["number"] and t["execution_time"] >= 0 for t in gradescope["tests"])
+assert all(t["visibility"] == ("after_due_date" if t["name"].endswith("_hidden") else "visible") and t["number"]
+           and t["execution_time"] >= 0 for t in gradescope["tests"]), "run_autograder: the checks' visibility"
+hidden = [t for t in gradescope["tests"] if t["name"].endswith("_hidden")]
+assert hidden and all("the instructor's seed" in t["output"] for t in hidden), \
+    "run_autograder: the hidden checks' cases do not come from the zip's hidden_seed"
+seed = open(sys.argv[5]).read().strip()
+assert seed not in json.dumps(gradescope) and seed not in open(sys.argv[6]).read(), "the zip's hidden seed was shown"
 assert included["score"] == 0 and "No such file" in included["output"], \
     f"run_autograder: including the reference scored {included['score']}: {included['output'][:300]}"
 assert nosetup["score"] == 0 and "not set up" in nosetup["output"] and "did not configure" in nosetup["output"], \

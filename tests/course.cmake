@@ -8,13 +8,18 @@
 # reads the text report and Gradescope's results.json; it also checks that the pictures in each
 # handout are the grader's. (scripts/consumer.sh grades the hand-ins that need grade.sh or the
 # Gradescope zip: a stale timestamp, a link error, a failed setup, the zip's contents.)
+# Each check of generated cases has a hidden twin, <check>_hidden, its cases from the run's secret:
+# the stub is graded with a secret the grader draws, the others with COURSE_HIDDEN_SEED (a file,
+# as the zip's hidden_seed), so that what they lose is always the same.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
-set(COURSE_WRONG_LOSES_01_coverage ties slivers shared_edges)  # ties inside on every edge
-set(COURSE_WRONG_LOSES_02_perspective perspective_weights floor_picture)  # affine: λ used as it is
-set(COURSE_WRONG_LOSES_03_sampling bilinear_centres bilinear bilinear_edges magnified_picture)  # no half-texel shift
-set(COURSE_WRONG_LOSES_04_mipmaps lod_powers_of_two lod_random floor_picture)  # ln instead of log2
-set(COURSE_WRONG_LOSES_05_lighting blinn_phong spheres_picture)  # h = l + v not renormalised
-set(COURSE_WRONG_LOSES_06_tangent_space handedness vertex_tangents normal_mapped_picture)  # w's sign flipped
+set(COURSE_HIDDEN_SEED 0x6a09e667f3bcc908)
+set(COURSE_WRONG_LOSES_01_coverage ties slivers shared_edges ties_hidden slivers_hidden)  # ties inside on every edge
+set(COURSE_WRONG_LOSES_02_perspective perspective_weights floor_picture perspective_weights_hidden)  # affine: λ used as it is
+set(COURSE_WRONG_LOSES_03_sampling bilinear_centres bilinear bilinear_edges magnified_picture  # no half-texel shift
+    bilinear_centres_hidden bilinear_hidden bilinear_edges_hidden)
+set(COURSE_WRONG_LOSES_04_mipmaps lod_powers_of_two lod_random floor_picture lod_powers_of_two_hidden lod_random_hidden)  # ln, not log2
+set(COURSE_WRONG_LOSES_05_lighting blinn_phong spheres_picture blinn_phong_hidden)  # h = l + v not renormalised
+set(COURSE_WRONG_LOSES_06_tangent_space handedness vertex_tangents normal_mapped_picture handedness_hidden)  # w's sign flipped
 foreach(a IN LISTS COURSE_ASSIGNMENTS)
   if(NOT TARGET course_${a} OR NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/course/${a}_solution.cpp)
     continue()
@@ -26,9 +31,10 @@ foreach(a IN LISTS COURSE_ASSIGNMENTS)
   set(work ${CMAKE_CURRENT_BINARY_DIR}/course_${a})
   add_test(NAME Course.${a}.TheStubFailsEveryCheck COMMAND ${check} $<TARGET_FILE:grade_${a}> $<TARGET_FILE:grade_${a}_student> ${work}/stub stub)
   add_test(NAME Course.${a}.TheReferenceGetsFullMarks COMMAND ${check} $<TARGET_FILE:grade_${a}> $<TARGET_FILE:grade_${a}_reference> ${work}/reference reference
-                   --pictures ${PROJECT_SOURCE_DIR}/course/${a})
+                   --pictures ${PROJECT_SOURCE_DIR}/course/${a} --hidden-seed ${COURSE_HIDDEN_SEED})
   add_test(NAME Course.${a}.TheWrongSolutionLosesExactlyItsChecks
-           COMMAND ${check} $<TARGET_FILE:grade_${a}> $<TARGET_FILE:grade_${a}_wrong> ${work}/wrong wrong ${COURSE_WRONG_LOSES_${a}})
+           COMMAND ${check} $<TARGET_FILE:grade_${a}> $<TARGET_FILE:grade_${a}_wrong> ${work}/wrong wrong ${COURSE_WRONG_LOSES_${a}}
+                   --hidden-seed ${COURSE_HIDDEN_SEED})
 endforeach()
 
 # Hostile hand-ins: each may cost only the checks it touches, with a message saying what happened,
@@ -38,11 +44,11 @@ if(TARGET course_03_sampling)
   set(check ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/course/check_grader.py)
   set(work ${CMAKE_CURRENT_BINARY_DIR}/course_hostile)
   set(says_hang "timed out after 1 s in bilinear")
-  set(loses_hang bilinear)
+  set(loses_hang bilinear bilinear_hidden)
   set(says_throw "threw int (not a std::exception) in wrap_")
   set(loses_throw wrap_repeat wrap_clamp)
-  set(says_crash "crashed: segmentation fault (SIGSEGV) in nearest, in student::sample_nearest(l, uv, w)")
-  set(loses_crash nearest)
+  set(says_crash "crashed: segmentation fault (SIGSEGV) in nearest")
+  set(loses_crash nearest nearest_hidden)
   set(says_flood "printed more than 1 MiB in wrap_clamp")
   set(loses_flood wrap_clamp)
   set(says_hog "threw std::bad_alloc")
@@ -52,7 +58,7 @@ if(TARGET course_03_sampling)
                        DEFINITIONS COURSE_HOSTILE=${kind} INCLUDES ${hostile} ${COURSE_DIR}/03_sampling)
     add_test(NAME Course.03_sampling.Hostile.${kind}
              COMMAND ${check} $<TARGET_FILE:grade_03_sampling> $<TARGET_FILE:grade_03_sampling_${kind}> ${work}/${kind}
-                     wrong ${loses_${kind}} --says ${says_${kind}} --time-limit 1)
+                     wrong ${loses_${kind}} --says ${says_${kind}} --time-limit 1 --hidden-seed ${COURSE_HIDDEN_SEED})
   endforeach()
   # Reading the key at run time: the source tree is covered for the child (--hide), as grade.sh does.
   course_add_student(grade_03_sampling_reads_the_key 03_sampling ${hostile}/03_sampling_reads_the_key.cpp NO_CALL_CHECK
@@ -83,15 +89,24 @@ if(TARGET course_05_lighting)
                      DEFINITIONS COURSE_UNNORMALISED)
   add_test(NAME Course.05_lighting.AnUnnormalisedNormalLosesThePictureToo
            COMMAND ${check} $<TARGET_FILE:grade_05_lighting> $<TARGET_FILE:grade_05_lighting_unnormalised>
-                   ${CMAKE_CURRENT_BINARY_DIR}/course_05_lighting/unnormalised wrong light_weighting lit_cube_picture)
+                   ${CMAKE_CURRENT_BINARY_DIR}/course_05_lighting/unnormalised wrong light_weighting lit_cube_picture light_weighting_hidden
+                   --hidden-seed ${COURSE_HIDDEN_SEED})
 endif()
 if(TARGET course_01_coverage)
   course_add_student(grade_01_coverage_one_pixel 01_coverage ${CMAKE_CURRENT_SOURCE_DIR}/course/01_coverage_solution.cpp NO_CALL_CHECK
                      DEFINITIONS COURSE_ONE_PIXEL)
   add_test(NAME Course.01_coverage.OneWrongPixelGetsPartialCredit
            COMMAND ${check} $<TARGET_FILE:grade_01_coverage> $<TARGET_FILE:grade_01_coverage_one_pixel>
-                   ${CMAKE_CURRENT_BINARY_DIR}/course_01_coverage/one_pixel wrong interior shared_edges --partial shared_edges)
+                   ${CMAKE_CURRENT_BINARY_DIR}/course_01_coverage/one_pixel wrong interior shared_edges interior_hidden
+                   --partial shared_edges --hidden-seed ${COURSE_HIDDEN_SEED})
   course_add_student(grade_01_coverage_forged 01_coverage ${hostile}/01_coverage_forged.cpp NO_CALL_CHECK)
   add_test(NAME Course.01_coverage.Hostile.ForgesItsScore
            COMMAND ${check} $<TARGET_FILE:grade_01_coverage> $<TARGET_FILE:grade_01_coverage_forged> ${work}/forged stub)
+  # Tuned to the visible cases: edge_function a table of the visible check's answers (its seed is
+  # public). Every visible check passes; the hidden twin, from the secret's cases, fails.
+  course_add_student(grade_01_coverage_tuned 01_coverage ${hostile}/01_coverage_tuned.cpp
+                     INCLUDES ${COURSE_DIR}/grader ${COURSE_DIR}/01_coverage)
+  add_test(NAME Course.01_coverage.Hostile.TunedToTheVisibleCases
+           COMMAND ${check} $<TARGET_FILE:grade_01_coverage> $<TARGET_FILE:grade_01_coverage_tuned> ${work}/tuned
+                   wrong edge_function_hidden --hidden-seed ${COURSE_HIDDEN_SEED})
 endif()

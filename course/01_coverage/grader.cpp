@@ -139,8 +139,8 @@ std::vector<Triangle> tiling(course::Random& rng) {
 int main(int argc, char** argv) {
   course::Grader grader("Assignment 1: edge functions and the top-left rule", argc, argv);
 
-  grader.check("edge_function", 2, "E(p) for 10000 random edges and points, against Glass's make_edge(a, b).at(p)", [] {
-    course::Random rng(101);
+  grader.seeded_check("edge_function", 2, "E(p) for 10000 random edges and points, against Glass's make_edge(a, b).at(p)", 101, [](std::uint64_t seed) {
+    course::Random rng(seed);
     return course::every_case(10000, [&](std::size_t) -> std::optional<std::string> {
       const auto r = [&] { return rng.integer(-(1 << 20), 1 << 20); };
       const Point a{r(), r()}, b{r(), r()}, p{r(), r()};
@@ -151,8 +151,8 @@ int main(int argc, char** argv) {
     });
   });
 
-  grader.check("is_top_left", 2, "every edge direction (dx, dy) in [-8, 8]² at 50 random places, against Glass's is_top_left", [] {
-    course::Random rng(102);
+  grader.seeded_check("is_top_left", 2, "every edge direction (dx, dy) in [-8, 8]² at 50 random places, against Glass's is_top_left", 102, [](std::uint64_t seed) {
+    course::Random rng(seed);
     std::vector<std::array<int, 3>> cases;  // dx, dy, place
     for (int dy = -8; dy <= 8; ++dy)
       for (int dx = -8; dx <= 8; ++dx)
@@ -168,24 +168,24 @@ int main(int argc, char** argv) {
     });
   });
 
-  grader.check("interior", 2, "2000 random triangles, every pixel whose centre is on no edge (no ties)", [] {
-    course::Random rng(103);
+  grader.seeded_check("interior", 2, "2000 random triangles, every pixel whose centre is on no edge (no ties)", 103, [](std::uint64_t seed) {
+    course::Random rng(seed);
     return course::every_case(2000, [&](std::size_t) {
       const Triangle t = random_triangle(rng, 24, false);
       return same_coverage(t, [&](int x, int y) { return !on_an_edge(t, x, y); });
     });
   });
 
-  grader.check("ties", 2, "2000 triangles with vertices on pixel centres and half pixels, every pixel whose centre is on an edge", [] {
-    course::Random rng(104);
+  grader.seeded_check("ties", 2, "2000 triangles with vertices on pixel centres and half pixels, every pixel whose centre is on an edge", 104, [](std::uint64_t seed) {
+    course::Random rng(seed);
     return course::every_case(2000, [&](std::size_t) {
       const Triangle t = random_triangle(rng, 12, true);
       return same_coverage(t, [&](int x, int y) { return on_an_edge(t, x, y); });
     });
   });
 
-  grader.check("slivers", 1, "1000 long thin triangles (under a pixel wide), every pixel", [] {
-    course::Random rng(105);
+  grader.seeded_check("slivers", 1, "1000 long thin triangles (under a pixel wide), every pixel", 105, [](std::uint64_t seed) {
+    course::Random rng(seed);
     return course::every_case(1000, [&](std::size_t) -> std::optional<std::string> {
       for (;;) {
         const std::int64_t x0 = rng.integer(0, 4) * (kPixel / 2), y0 = rng.integer(0, 8) * (kPixel / 2);

@@ -63,8 +63,8 @@ glass::Image floor_picture(UvAt&& uv_at) {
 int main(int argc, char** argv) {
   course::Grader grader("Assignment 2: perspective-correct interpolation", argc, argv);
 
-  grader.check("screen_barycentrics", 2, "λ_i = E_i / area2 for 10000 random edge values, within 1e-6 of Glass's screen_barycentrics", [] {
-    course::Random rng(201);
+  grader.seeded_check("screen_barycentrics", 2, "λ_i = E_i / area2 for 10000 random edge values, within 1e-6 of Glass's screen_barycentrics", 201, [](std::uint64_t seed) {
+    course::Random rng(seed);
     return course::every_case(10000, [&](std::size_t) -> std::optional<std::string> {
       const std::int64_t area2 = rng.integer(1, std::int64_t(1) << rng.integer(1, 40));
       const std::int64_t e0 = rng.integer(0, area2), e1 = rng.integer(0, area2 - e0);
@@ -79,8 +79,8 @@ int main(int argc, char** argv) {
     });
   });
 
-  grader.check("equal_w", 1, "1000 cases with the same w at all three vertices: the weights are λ itself (within 1e-6)", [] {
-    course::Random rng(202);
+  grader.seeded_check("equal_w", 1, "1000 cases with the same w at all three vertices: the weights are λ itself (within 1e-6)", 202, [](std::uint64_t seed) {
+    course::Random rng(seed);
     return course::every_case(1000, [&](std::size_t) -> std::optional<std::string> {
       const glm::vec3 lambda = random_weights(rng), q(1.0f / rng.uniform(0.1f, 100.0f));
       const glm::vec3 got = STUDENT_CALL(student::perspective_weights(lambda, q));
@@ -90,8 +90,8 @@ int main(int argc, char** argv) {
     });
   });
 
-  grader.check("perspective_weights", 3, "μ for 10000 random λ and w in [0.05, 1000], within 1e-6 of Glass's varying_weights", [] {
-    course::Random rng(203);
+  grader.seeded_check("perspective_weights", 3, "μ for 10000 random λ and w in [0.05, 1000], within 1e-6 of Glass's varying_weights", 203, [](std::uint64_t seed) {
+    course::Random rng(seed);
     return course::every_case(10000, [&](std::size_t) -> std::optional<std::string> {
       const glm::vec3 lambda = random_weights(rng);
       const auto w = [&] { return 0.05f * std::exp2(rng.uniform(0, 14.3f)); };  // log-uniform in [0.05, 1000]
@@ -104,8 +104,8 @@ int main(int argc, char** argv) {
     });
   });
 
-  grader.check("interpolate", 1, "10000 random weights and values in [-100, 100], within 1e-5 of Glass's interpolate_varyings (relative to the largest value)", [] {
-    course::Random rng(204);
+  grader.seeded_check("interpolate", 1, "10000 random weights and values in [-100, 100], within 1e-5 of Glass's interpolate_varyings (relative to the largest value)", 204, [](std::uint64_t seed) {
+    course::Random rng(seed);
     return course::every_case(10000, [&](std::size_t) -> std::optional<std::string> {
       const glm::vec3 mu = random_weights(rng);
       const glm::vec3 values(rng.uniform(-100, 100), rng.uniform(-100, 100), rng.uniform(-100, 100));

@@ -129,8 +129,8 @@ int main(int argc, char** argv) {
     });
   }
 
-  grader.check("nearest", 2, "10000 samples of levels whose texels hold their indices, uv in [-3, 3], both wraps: exactly Glass's texel", [] {
-    course::Random rng(301);
+  grader.seeded_check("nearest", 2, "10000 samples of levels whose texels hold their indices, uv in [-3, 3], both wraps: exactly Glass's texel", 301, [](std::uint64_t seed) {
+    course::Random rng(seed);
     return course::every_case(10000, [&](std::size_t i) -> std::optional<std::string> {
       const glass::MipLevel l = level(kSizes[rng.integer(0, 7)], kSizes[rng.integer(0, 7)], nullptr);
       const glass::Wrap w = i % 2 ? glass::Wrap::repeat : glass::Wrap::clamp_to_edge;
@@ -147,21 +147,21 @@ int main(int argc, char** argv) {
     });
   });
 
-  grader.check("bilinear_centres", 1, "2000 samples at texel centres, where bilinear gives the texel itself (within 1e-6)", [] {
-    return bilinear_cases(302, 2000, [](course::Random& rng, const glass::MipLevel& l) {
+  grader.seeded_check("bilinear_centres", 1, "2000 samples at texel centres, where bilinear gives the texel itself (within 1e-6)", 302, [](std::uint64_t seed) {
+    return bilinear_cases(seed, 2000, [](course::Random& rng, const glass::MipLevel& l) {
       return glm::vec2((float(rng.integer(0, l.width - 1)) + 0.5f) / float(l.width),
                        (float(rng.integer(0, l.height - 1)) + 0.5f) / float(l.height));
     });
   });
 
-  grader.check("bilinear", 2, "10000 samples of random levels, uv in [-3, 3], both wraps (within 1e-6 of Glass)", [] {
-    return bilinear_cases(303, 10000, [](course::Random& rng, const glass::MipLevel&) {
+  grader.seeded_check("bilinear", 2, "10000 samples of random levels, uv in [-3, 3], both wraps (within 1e-6 of Glass)", 303, [](std::uint64_t seed) {
+    return bilinear_cases(seed, 10000, [](course::Random& rng, const glass::MipLevel&) {
       return glm::vec2(coordinate(rng, -3, 3), coordinate(rng, -3, 3));
     });
   });
 
-  grader.check("bilinear_edges", 1, "4000 samples within a texel of the texture's edges, where wrapping picks the neighbours (within 1e-6)", [] {
-    return bilinear_cases(304, 4000, [](course::Random& rng, const glass::MipLevel& l) {
+  grader.seeded_check("bilinear_edges", 1, "4000 samples within a texel of the texture's edges, where wrapping picks the neighbours (within 1e-6)", 304, [](std::uint64_t seed) {
+    return bilinear_cases(seed, 4000, [](course::Random& rng, const glass::MipLevel& l) {
       const auto near_edge = [&](int size) {
         const float t = 1.0f / float(size);
         return rng.integer(0, 1) ? coordinate(rng, -t, t) : coordinate(rng, 1 - t, 1 + t);

@@ -109,8 +109,8 @@ int main(int argc, char** argv) {
   course::Grader grader("Assignment 4: mipmaps, the level of detail and trilinear filtering", argc, argv);
   const Textures textures;
 
-  grader.check("lod_powers_of_two", 2, "footprints of 2^k texels, k in [-4, 8], along either axis: λ = k (within 1e-5 of Glass's texture_lod)", [&] {
-    return lod_cases(401, 2000, textures, [](course::Random& rng, const glass::Texture& t) {
+  grader.seeded_check("lod_powers_of_two", 2, "footprints of 2^k texels, k in [-4, 8], along either axis: λ = k (within 1e-5 of Glass's texture_lod)", 401, [&](std::uint64_t seed) {
+    return lod_cases(seed, 2000, textures, [](course::Random& rng, const glass::Texture& t) {
       const float rho = std::exp2(float(rng.integer(-4, 8)));
       const glm::vec2 along_u(rho / float(t.width()), 0), along_v(0, rho / float(t.height()));
       const glm::vec2 shorter = (rng.uniform(0, 0.9f)) * (rng.integer(0, 1) ? along_u : along_v);
@@ -118,8 +118,8 @@ int main(int argc, char** argv) {
     });
   });
 
-  grader.check("lod_random", 2, "10000 random derivatives, footprints from 1/16 to 4096 texels, anisotropic ones too (within 1e-5 of Glass's texture_lod)", [&] {
-    return lod_cases(402, 10000, textures, [](course::Random& rng, const glass::Texture&) {
+  grader.seeded_check("lod_random", 2, "10000 random derivatives, footprints from 1/16 to 4096 texels, anisotropic ones too (within 1e-5 of Glass's texture_lod)", 402, [&](std::uint64_t seed) {
+    return lod_cases(seed, 10000, textures, [](course::Random& rng, const glass::Texture&) {
       const auto d = [&] {
         const float length = std::exp2(rng.uniform(-12, 4));
         const float angle = rng.uniform(0, 6.2831853f);
@@ -129,14 +129,14 @@ int main(int argc, char** argv) {
     });
   });
 
-  grader.check("trilinear", 2, "10000 samples between two levels, λ in (0, last level) (within 1e-5 of Glass's texture_lod(sampler, uv, λ))", [&] {
-    return trilinear_cases(403, 10000, textures, [](course::Random& rng, const glass::Texture& t) {
+  grader.seeded_check("trilinear", 2, "10000 samples between two levels, λ in (0, last level) (within 1e-5 of Glass's texture_lod(sampler, uv, λ))", 403, [&](std::uint64_t seed) {
+    return trilinear_cases(seed, 10000, textures, [](course::Random& rng, const glass::Texture& t) {
       return rng.uniform(0.001f, float(t.level_count() - 1) - 0.001f);
     });
   });
 
-  grader.check("trilinear_ends", 1, "2000 samples magnified (λ <= 0) or past the last level (within 1e-5 of Glass's)", [&] {
-    return trilinear_cases(404, 2000, textures, [](course::Random& rng, const glass::Texture& t) {
+  grader.seeded_check("trilinear_ends", 1, "2000 samples magnified (λ <= 0) or past the last level (within 1e-5 of Glass's)", 404, [&](std::uint64_t seed) {
+    return trilinear_cases(seed, 2000, textures, [](course::Random& rng, const glass::Texture& t) {
       const float last = float(t.level_count() - 1);
       return rng.integer(0, 1) ? rng.uniform(-4, 0) : rng.uniform(last, last + 4);
     });

@@ -146,12 +146,12 @@ glass::Image spheres() {
 int main(int argc, char** argv) {
   course::Grader grader("Assignment 5: the lecture's lit texture, then Phong and Blinn-Phong", argc, argv);
 
-  grader.check("light_weighting", 2, "10000 random normals (not unit length), points, lights and colours (within 1e-5 of Glass's LitTextureShader)", [] {
-    return weighting_cases(501, 10000, false, glass_light_weighting);
+  grader.seeded_check("light_weighting", 2, "10000 random normals (not unit length), points, lights and colours (within 1e-5 of Glass's LitTextureShader)", 501, [](std::uint64_t seed) {
+    return weighting_cases(seed, 10000, false, glass_light_weighting);
   });
 
-  grader.check("dark_side", 1, "2000 cases with the light behind the surface: the ambient light alone (within 1e-5)", [] {
-    return weighting_cases(502, 2000, true, [](glm::vec3, glm::vec3, glm::vec3 ambient, glm::vec3, glm::vec3) { return ambient; });
+  grader.seeded_check("dark_side", 1, "2000 cases with the light behind the surface: the ambient light alone (within 1e-5)", 502, [](std::uint64_t seed) {
+    return weighting_cases(seed, 2000, true, [](glm::vec3, glm::vec3, glm::vec3 ambient, glm::vec3, glm::vec3) { return ambient; });
   });
 
   grader.check("lit_cube_picture", 2, "lesson 5's textured cube, 320x240, through glass::draw with your light weighting (within 1e-5 of Glass's LitTextureShader)", [&] {
@@ -159,13 +159,13 @@ int main(int argc, char** argv) {
     return grader.compare_pictures("lit_cube_picture", lit_cube<false>(texture), lit_cube<true>(texture), kWeightTolerance);
   });
 
-  grader.check("phong", 2, "10000 random unit n, l, v and shininess 1 to 128 (within 1e-4 of Glass's phong_specular)", [] {
-    return lobe_cases(504, "phong_specular", [](glm::vec3 n, glm::vec3 l, glm::vec3 v, float s) { return glass::phong_specular(n, l, v, s); },
+  grader.seeded_check("phong", 2, "10000 random unit n, l, v and shininess 1 to 128 (within 1e-4 of Glass's phong_specular)", 504, [](std::uint64_t seed) {
+    return lobe_cases(seed, "phong_specular", [](glm::vec3 n, glm::vec3 l, glm::vec3 v, float s) { return glass::phong_specular(n, l, v, s); },
                       student::phong_specular);
   });
 
-  grader.check("blinn_phong", 2, "10000 random unit n, l, v and shininess 1 to 128 (within 1e-4 of Glass's blinn_phong_specular)", [] {
-    return lobe_cases(505, "blinn_phong_specular",
+  grader.seeded_check("blinn_phong", 2, "10000 random unit n, l, v and shininess 1 to 128 (within 1e-4 of Glass's blinn_phong_specular)", 505, [](std::uint64_t seed) {
+    return lobe_cases(seed, "blinn_phong_specular",
                       [](glm::vec3 n, glm::vec3 l, glm::vec3 v, float s) { return glass::blinn_phong_specular(n, l, v, s); },
                       student::blinn_phong_specular);
   });

@@ -120,8 +120,8 @@ glass::Image bumpy_torus(const glass::Mesh& mesh, const glass::Texture& map) {
 int main(int argc, char** argv) {
   course::Grader grader("Assignment 6: the tangent frame, then normal mapping in tangent space", argc, argv);
 
-  grader.check("triangle_tangents", 2, "T and B of 10000 random triangles (within 1e-4 of Glass's triangle_tangents, relative to their length)", [] {
-    course::Random rng(601);
+  grader.seeded_check("triangle_tangents", 2, "T and B of 10000 random triangles (within 1e-4 of Glass's triangle_tangents, relative to their length)", 601, [](std::uint64_t seed) {
+    course::Random rng(seed);
     return course::every_case(10000, [&](std::size_t) -> std::optional<std::string> {
       for (;;) {
         const glm::vec3 p1 = random_point(rng), p2 = random_point(rng), p3 = random_point(rng);
@@ -143,8 +143,8 @@ int main(int argc, char** argv) {
     });
   });
 
-  grader.check("gram_schmidt", 2, "T of 10000 random frames: unit, orthogonal to N (within 1e-4 of Glass's orthonormalize)", [] {
-    course::Random rng(602);
+  grader.seeded_check("gram_schmidt", 2, "T of 10000 random frames: unit, orthogonal to N (within 1e-4 of Glass's orthonormalize)", 602, [](std::uint64_t seed) {
+    course::Random rng(seed);
     return course::every_case(10000, [&](std::size_t) -> std::optional<std::string> {
       const FrameCase c = frame_case(rng);
       const glm::vec4 got = STUDENT_CALL(student::orthonormalize(c.n, c.t, c.b));
@@ -153,8 +153,8 @@ int main(int argc, char** argv) {
     });
   });
 
-  grader.check("handedness", 1, "w of 10000 random frames, half of them left-handed: exactly Glass's", [] {
-    course::Random rng(603);
+  grader.seeded_check("handedness", 1, "w of 10000 random frames, half of them left-handed: exactly Glass's", 603, [](std::uint64_t seed) {
+    course::Random rng(seed);
     return course::every_case(10000, [&](std::size_t) -> std::optional<std::string> {
       const FrameCase c = frame_case(rng);
       const glm::vec4 got = STUDENT_CALL(student::orthonormalize(c.n, c.t, c.b));
@@ -184,8 +184,8 @@ int main(int argc, char** argv) {
     });
   });
 
-  grader.check("tangent_to_world", 1, "10000 random interpolated frames and tangent-space normals (within 1e-4 of Glass's tangent_frame · m)", [] {
-    course::Random rng(605);
+  grader.seeded_check("tangent_to_world", 1, "10000 random interpolated frames and tangent-space normals (within 1e-4 of Glass's tangent_frame · m)", 605, [](std::uint64_t seed) {
+    course::Random rng(seed);
     return course::every_case(10000, [&](std::size_t) -> std::optional<std::string> {
       const FrameCase c = frame_case(rng);
       const glm::vec4 tangent(c.t, rng.integer(0, 1) ? 1.0f : -1.0f);

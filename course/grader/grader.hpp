@@ -5,6 +5,7 @@
 // The student's code never runs in the grader's process. One grader.cpp makes two programs:
 //
 //   grade_NN [--student EXE] [--json results.json] [--out DIR] [--time-limit S] [--hide DIR]...
+//            [--hidden-seed-file FILE]
 //
 // is the grader (the parent), linked with the assignment's own stub, and EXE (default: this
 // program's name + "_student") is the same grader.cpp linked with the student's file (the child).
@@ -25,9 +26,19 @@
 // Grader code must take the same path in both programs: it may branch on the student's values
 // (they are the same in both), not on being the parent or the child.
 //
+// Hidden checks (Grader::seeded_check's twins, or any check whose visibility is not "visible")
+// come after every visible one. A twin draws the same kind of cases as its visible check from a
+// seed made from the run's secret (FILE's number: the autograder zip's `hidden_seed`, which the
+// instructor sets or make_bundle.sh draws; without FILE, one drawn now), so a hand-in tuned to the
+// visible cases, whose seeds are public, meets cases nobody could see before it ran. The secret
+// reaches the child through the answer buffer, and only a child that starts at a hidden check:
+// never a child running a visible check, whose output a student sees, nor anyone's command line.
+//
 // The report prints one line per check (PASS/FAIL, points, what it checks, and for a failure the
 // first failing input as a call the student can paste into a test; for a crash, a time-out, an
-// exception or a flood, what happened and in which call), and the score. With --json it also
+// exception or a flood, what happened and in which call), and the score. A hidden check's lines
+// say only its name, PASS/FAIL, its points and what it checks: its cases, the student's answers,
+// Glass's and what the student's code printed go to results.json alone. With --json it also
 // writes Gradescope's autograder format ({"score", "execution_time", "stdout_visibility",
 // "tests": [{"name", "number", "score", "max_score", "status", "visibility", "execution_time",
 // "output"}]}), rewritten after each check. Pictures go to --out (default grader_output/):
@@ -65,6 +76,7 @@
 #include <functional>
 #include <iostream>
 #include <optional>
+#include <random>
 #include <sstream>
 #include <string>
 #include <type_traits>
@@ -293,15 +305,22 @@ inline bool near(glm::vec2 a, glm::vec2 b, float tol) { return near(a.x, b.x, to
 inline bool near(glm::vec3 a, glm::vec3 b, float tol) { return near(a.x, b.x, tol) && near(a.y, b.y, tol) && near(a.z, b.z, tol); }
 inline bool near(glm::vec4 a, glm::vec4 b, float tol) { return near(glm::vec3(a), glm::vec3(b), tol) && near(a.w, b.w, tol); }
 
-// Per check: Gradescope's visibility ("visible", "hidden", "after_due_date", "after_published"; a
-// hidden check should draw its cases from other seeds than the visible ones), a time limit other
-// than the grader's, and partial credit for a picture check: a failed picture with a fraction f
-// of its pixels right, above `partial_floor`, gets points · (f − floor) / (1 − floor).
+// Per check: Gradescope's visibility ("visible", "hidden", "after_due_date", "after_published";
+// anything but "visible" is a hidden check, run after every visible one, its cases from
+// Grader::hidden_seed), a time limit other than the grader's, and partial credit for a picture
+// check: a failed picture with a fraction f of its pixels right, above `partial_floor`, gets
+// points · (f − floor) / (1 − floor).
 struct CheckOptions {
   std::string visibility = "visible";
   double time_limit = 0;     // seconds of wall clock; 0: the grader's (--time-limit, default 10)
   double partial_floor = -1;  // in [0, 1); -1: all of the points or none
+  bool hidden() const { return visibility != "visible"; }
 };
+
+// The hidden twins' visibility: Gradescope shows them to the student after the due date (the
+// late due date, if there is one), not before, so a hand-in cannot be tuned to them while the
+// assignment is open, and a student still learns afterwards which case failed and why.
+inline const char* const kHiddenVisibility = "after_due_date";
 
 class Grader {
  public:
@@ -313,17 +332,20 @@ class Grader {
       const bool has_value = i + 1 < argc;
       if (a == "--child" && has_value) {
         from = std::atol(argv[++i]);
-      } else if ((a == "--json" || a == "--out" || a == "--student" || a == "--hide") && has_value) {
+      } else if ((a == "--json" || a == "--out" || a == "--student" || a == "--hide" || a == "--hidden-seed-file") &&
+                 has_value) {
         const std::filesystem::path value = argv[++i];
         if (a == "--json") json_ = value;
         else if (a == "--out") out_ = value;
         else if (a == "--student") student_ = value;
-        else hide_.push_back(value);
+        else if (a == "--hide") hide_.push_back(value);
+        else seed_file_ = value;
       } else if (a == "--time-limit" && has_value && std::atof(argv[i + 1]) > 0) {
         time_limit_ = std::atof(argv[++i]);
       } else {
         std::cerr << argv[0] << ": unknown argument '" << a << "'\nusage: " << argv[0]
-                  << " [--student EXE] [--json results.json] [--out DIR] [--time-limit SECONDS] [--hide DIR]...\n";
+                  << " [--student EXE] [--json results.json] [--out DIR] [--time-limit SECONDS] [--hide DIR]..."
+                     " [--hidden-seed-file FILE]\n";
         std::exit(2);
       }
     }
@@ -337,6 +359,7 @@ class Grader {
       std::exit(2);
     }
     prctl(PR_SET_DUMPABLE, 0);  // no process of the same user may trace the grader or read its memory
+    read_secret(argv[0]);
     for (const std::filesystem::path& p : {std::filesystem::path(argv[0]), student_})
       hide_.push_back(std::filesystem::absolute(p).parent_path());
     // Made now, so that they exist (and are covered) when the first child starts.
@@ -358,14 +381,27 @@ class Grader {
   const std::filesystem::path& output_dir() const { return out_; }
 
   // Runs one check worth `points`: the student's calls in the child, then the comparison here.
+  // A hidden check (options.hidden()) comes after every visible one.
   void check(const std::string& name, double points, const std::string& what, const std::function<Verdict()>& run,
              const CheckOptions& options = {}) {
+    const bool hidden = options.hidden();
+    if (!hidden && hidden_begun_)
+      throw glass::Error("the grader's check " + name + " is visible but comes after a hidden check (hidden checks come last)");
+    const bool first_hidden = hidden && !hidden_begun_;
+    hidden_begun_ = hidden_begun_ || hidden;
+    in_hidden_ = hidden;  // what hidden_seed() allows
     const std::size_t index = checks_++;
-    if (detail::is_child) return run_in_child(index, run);
+    if (detail::is_child) return run_in_child(index, run, hidden);
+    if (first_hidden)
+      std::printf("\nHidden checks, which Gradescope shows after the due date. Their cases come from %s.\n"
+                  "This report says only whether each passed; results.json has their cases, your answers and Glass's.\n\n",
+                  secret_drawn_ ? ("seed " + std::to_string(secret_) + ", drawn for this run (a file holding it, given as\n"
+                                   "--hidden-seed-file, draws them again)").c_str()
+                                : "the instructor's seed, which this report does not show");
     results_.push_back({name, points, 0, false, "the grader stopped in this check", options.visibility, 0});
     write_json();
     const double limit = options.time_limit > 0 ? options.time_limit : time_limit_;
-    const Outcome end = wait_for(index, limit);
+    const Outcome end = wait_for(index, limit, hidden);
 
     detail::replaying = end.answers;
     detail::stop = {};
@@ -404,14 +440,41 @@ class Grader {
     }
     Result& r = results_.back();
     r.passed = v.passed, r.score = score, r.output = what + ": " + v.message, r.seconds = end.seconds;
+    if (hidden)
+      r.output += secret_drawn_ ? " (a hidden check: cases from seed " + std::to_string(secret_) + ", drawn for this run)"
+                                : std::string(" (a hidden check: cases from the instructor's seed)");
+    // A hidden check's line says whether it passed, not on what: nothing of its cases, nor what the code printed.
+    const std::string shown = !hidden ? v.message
+                              : v.passed ? std::string("passed (a hidden check)")
+                                         : std::string("failed (a hidden check: its first failing case is in results.json)");
     std::printf("%s  %4.1f/%-4.1f %s\n      %s: %s\n", v.passed ? "PASS" : "FAIL", r.score, points, name.c_str(),
-                what.c_str(), v.message.c_str());
+                what.c_str(), shown.c_str());
     std::fflush(stdout);
     write_json();
   }
 
-  // Prints the score, writes results.json; the exit status (0 for full marks).
+  // A check of generated cases, body(seed) with the public `seed`, and its hidden twin
+  // `<name>_hidden`, worth `hidden_points`: the same body with a seed from hidden_seed(), run (by
+  // finish()) after every visible check, with visibility kHiddenVisibility.
+  void seeded_check(const std::string& name, double points, const std::string& what, std::uint64_t seed,
+                    std::function<Verdict(std::uint64_t)> body, double hidden_points = 1) {
+    check(name, points, what, [&body, seed] { return body(seed); });
+    twins_.push_back({name, what, hidden_points, std::move(body)});
+  }
+
+  // In a hidden check: a seed for its cases, from the run's secret and `salt` (one per use).
+  std::uint64_t hidden_seed(std::uint64_t salt) const {
+    if (!in_hidden_) throw glass::Error("hidden_seed() in a visible check, whose cases a student sees");
+    return Random(secret_ ^ (salt * 0xD1B54A32D192ED03ull)).next();
+  }
+
+  // Runs the hidden twins, prints the score, writes results.json; the exit status (0 for full marks).
   int finish() {
+    for (std::size_t i = 0; i < twins_.size(); ++i) {
+      const Twin& t = twins_[i];
+      check(t.name + "_hidden", t.points, t.what + ", from a hidden seed", [&] { return t.body(hidden_seed(i + 1)); },
+            {.visibility = kHiddenVisibility});
+    }
     if (detail::is_child) {  // every check ran: end without exit handlers or destructors
       std::fflush(nullptr);
       _exit(0);
@@ -466,6 +529,44 @@ class Grader {
     std::string output, visibility;
     double seconds = 0;
   };
+  struct Twin {  // a seeded check's hidden twin, run by finish()
+    std::string name, what;
+    double points;
+    std::function<Verdict(std::uint64_t)> body;
+  };
+
+  // The hidden checks' secret: the number in --hidden-seed-file (decimal or 0x hex), else one
+  // drawn now. Run as root, the grader refuses a file other users may read: its child runs as
+  // nobody and would read it.
+  void read_secret(const char* program) {
+    if (seed_file_.empty()) {
+      std::random_device device;
+      secret_ = (std::uint64_t(device()) << 32) ^ std::uint64_t(device());
+      secret_drawn_ = true;
+      return;
+    }
+    const auto refuse = [&](const std::string& why) {
+      std::cerr << program << ": " << seed_file_.string() << ": " << why << "\n";
+      std::exit(2);
+    };
+    std::ifstream f(seed_file_);
+    std::string text;
+    if (!(f >> text)) refuse("no hidden seed there (the file should hold one number, decimal or 0x hex)");
+    std::size_t used = 0;
+    try {
+      secret_ = std::stoull(text, &used, 0);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != text.size()) refuse("'" + text + "' is not a hidden seed (one number, decimal or 0x hex)");
+    struct stat st {};
+    if (geteuid() == 0 && stat(seed_file_.c_str(), &st) == 0 && (st.st_mode & (S_IRGRP | S_IROTH))) {
+      char mode[8];
+      std::snprintf(mode, sizeof mode, "%04o", unsigned(st.st_mode & 07777));
+      refuse(std::string("other users may read it (mode ") + mode +
+             "), and the student's code runs as one of them: chmod 600 it");
+    }
+  }
 
   static constexpr std::size_t kMaxChecks = 64;
   // The start of the child's shared buffer: how far it got, and where each check's answers begin
@@ -473,6 +574,8 @@ class Grader {
   struct Header {
     std::uint32_t started, completed;  // checks begun and finished, counted from the first check
     std::uint64_t begin[kMaxChecks];
+    std::uint64_t secret;  // the hidden checks' secret, written by the parent for a child that starts at one
+    std::uint32_t has_secret;
   };
   static constexpr std::size_t kHeader = 4096;
   static_assert(sizeof(Header) <= kHeader);
@@ -524,6 +627,7 @@ class Grader {
     unsigned char* buffer = nullptr;
     bool ended = false;
     int status = 0;
+    bool hidden = false;  // started at a hidden check, with the secret
   };
 
   static std::string where() {
@@ -551,9 +655,15 @@ class Grader {
     }
     header_ = static_cast<Header*>(p);
     detail::recording = {static_cast<unsigned char*>(p), std::size_t(st.st_size), kHeader};
+    has_secret_ = header_->has_secret == 1;
+    secret_ = has_secret_ ? header_->secret : 0;
   }
-  void run_in_child(std::size_t index, const std::function<Verdict()>& run) {
+  void run_in_child(std::size_t index, const std::function<Verdict()>& run, bool hidden) {
     if (index < child_from_ || index - child_from_ >= kMaxChecks) return;
+    if (hidden && !has_secret_) {  // a child of the visible checks ends here; the parent starts one with the secret
+      std::fflush(nullptr);
+      _exit(0);
+    }
     const std::size_t k = index - child_from_;
     header_->begin[k] = detail::recording.pos;
     __atomic_store_n(&header_->started, std::uint32_t(k + 1), __ATOMIC_RELEASE);
@@ -580,13 +690,19 @@ class Grader {
     chmod((private_ / "cwd").c_str(), 0555);
   }
 
-  void start_session(std::size_t first, double limit) {
+  void start_session(std::size_t first, double limit, bool hidden) {
     end_session();
     make_private_copy();
     const int answers = memfd_create("glass-answers", MFD_CLOEXEC);
     int out[2] = {-1, -1};
     if (answers < 0 || ftruncate(answers, off_t(kAnswerSpace)) != 0 || pipe2(out, O_CLOEXEC) != 0)
       throw glass::Error(std::string("cannot prepare the child: ") + std::strerror(errno));
+    if (hidden) {  // the secret, for this child alone: in its buffer, not on its command line or in its environment
+      const std::uint32_t yes = 1;
+      if (pwrite(answers, &secret_, sizeof secret_, off_t(offsetof(Header, secret))) != ssize_t(sizeof secret_) ||
+          pwrite(answers, &yes, sizeof yes, off_t(offsetof(Header, has_secret))) != ssize_t(sizeof yes))
+        throw glass::Error(std::string("cannot give the child its hidden seed: ") + std::strerror(errno));
+    }
     void* map = mmap(nullptr, kAnswerSpace, PROT_READ, MAP_SHARED, answers, 0);
     if (map == MAP_FAILED) throw glass::Error(std::string("cannot map the child's answers: ") + std::strerror(errno));
     const std::string exe = (private_ / "student").string(), cwd = (private_ / "cwd").string();
@@ -608,7 +724,7 @@ class Grader {
     if (pid == 0) become_child(exe, cwd, from, hide, out[1], answers, cpu);  // never returns
     close(out[1]);
     close(answers);
-    session_ = {pid, out[0], first, static_cast<unsigned char*>(map), pid < 0, 127 << 8};
+    session_ = {pid, out[0], first, static_cast<unsigned char*>(map), pid < 0, 127 << 8, hidden};
     fcntl(out[0], F_SETFL, O_NONBLOCK);
   }
 
@@ -622,11 +738,11 @@ class Grader {
 
   // Waits until the child has finished check `index` (or stopped in it), within `limit` seconds
   // of the grader's clock from when the grader first saw the child in it.
-  Outcome wait_for(std::size_t index, double limit) {
+  Outcome wait_for(std::size_t index, double limit, bool hidden) {
     Session& s = session_;
-    const bool usable = s.buffer && index >= s.first && index - s.first < kMaxChecks &&
+    const bool usable = s.buffer && s.hidden == hidden && index >= s.first && index - s.first < kMaxChecks &&
                         (!s.ended || completed() > index - s.first);
-    if (!usable) start_session(index, limit);
+    if (!usable) start_session(index, limit, hidden);
     const std::size_t k = index - s.first;
     Outcome end;
     char chunk[65536];
@@ -782,13 +898,16 @@ class Grader {
   }
 
   std::string title_;
-  std::filesystem::path json_, out_, student_, private_;
+  std::filesystem::path json_, out_, student_, private_, seed_file_;
   std::vector<std::filesystem::path> hide_;
   std::size_t checks_ = 0, child_from_ = 0;
   Header* header_ = nullptr;
   Session session_;
   double time_limit_ = 10;
   std::vector<Result> results_;
+  std::vector<Twin> twins_;
+  std::uint64_t secret_ = 0;
+  bool secret_drawn_ = false, has_secret_ = false, hidden_begun_ = false, in_hidden_ = false;
   mutable std::error_code ignored_;
 };
 

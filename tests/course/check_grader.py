@@ -9,6 +9,10 @@ and Gradescope's results.json.
                                                                       loses says TEXT instead of a case)
   --partial CHECK: that check must get some of its points, not all (a picture's partial credit).
   --time-limit S and --hide DIR are passed to the grader; --needs-root skips (exit 77) unless root.
+  --hidden-seed S: the hidden checks' secret, in a file (mode 600) given as --hidden-seed-file;
+  without it the grader draws one. Either way every check named <check>_hidden must have Gradescope's
+  visibility after_due_date and come after the visible ones (visible), and the text report must
+  show nothing of a hidden check's cases, only its name, PASS/FAIL, points and what it checks.
   check_grader.py GRADER STUDENT WORKDIR reference --pictures DIR           (DIR/<check>.png: the handout's
                                                                       pictures, byte for byte the grader's)
 """
@@ -28,7 +32,7 @@ def main():
                 print("check_grader: skipped (not root: the grader cannot cover its folders for the child)")
                 sys.exit(77)
             rest = rest[1:]
-        elif rest[0] in ("--pictures", "--says", "--time-limit", "--hide", "--partial"):
+        elif rest[0] in ("--pictures", "--says", "--time-limit", "--hide", "--partial", "--hidden-seed"):
             options[rest[0]] = rest[1]
             rest = rest[2:]
         else:
@@ -39,6 +43,11 @@ def main():
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
     results = os.path.join(work, "results.json")
+    if "--hidden-seed" in options:
+        seed_file = os.path.join(work, "hidden_seed")
+        with open(os.open(seed_file, os.O_WRONLY | os.O_CREAT, 0o600), "w") as f:
+            f.write(options["--hidden-seed"] + "\n")
+        passed_on += ["--hidden-seed-file", seed_file]
     run = subprocess.run([grader, "--student", student, "--json", results, "--out", os.path.join(work, "out")] + passed_on,
                          capture_output=True, text=True, timeout=600)
     print(run.stdout, end="")
@@ -66,6 +75,34 @@ def main():
         got = [t for t in tests if t["name"] == options["--partial"]]
         if not got or not (0 < got[0]["score"] < got[0]["max_score"]) or "partial credit" not in got[0]["output"]:
             problems.append(f"check {options['--partial']} got no partial credit: {got}")
+    report = run.stdout.splitlines()
+    seen_hidden = False
+    for t in tests:  # Gradescope's visibility; hidden checks last; nothing of their cases in the report
+        hidden = t["name"].endswith("_hidden")
+        want = "after_due_date" if hidden else "visible"
+        if t["visibility"] != want:
+            problems.append(f"check {t['name']}: visibility {t['visibility']}, not {want}")
+        if seen_hidden and not hidden:
+            problems.append(f"the visible check {t['name']} comes after a hidden one")
+        seen_hidden = seen_hidden or hidden
+        if not hidden:
+            continue
+        at = [i for i, l in enumerate(report) if l.startswith(("PASS", "FAIL")) and l.rstrip().endswith(" " + t["name"])]
+        shown = report[at[0] + 1] if at and at[0] + 1 < len(report) else ""
+        # the first failing case's call, its inputs: "the first (case N): student::f(...) returned ..."
+        case = t["output"].split("; the first (case ", 1)[-1].split("): ", 1)[-1].split(" returned")[0]
+        if "student::" in shown or "returned" in shown or "printed" in shown or \
+                ("; the first (case " in t["output"] and case in run.stdout):
+            problems.append(f"the text report shows the hidden check {t['name']}'s case: {shown}")
+        if "a hidden check" not in t["output"]:
+            problems.append(f"check {t['name']}'s output does not say it is a hidden check: {t['output']}")
+    if seen_hidden:
+        origin = "the instructor's seed" if "--hidden-seed" in options else "drawn for this run"
+        if origin not in run.stdout:
+            problems.append(f"the text report does not say the hidden cases come from {origin}")
+        secret = options.get("--hidden-seed")
+        if secret and any(form in run.stdout + json.dumps(doc) for form in (secret, str(int(secret, 0)))):
+            problems.append("the instructor's hidden seed is in the text report or results.json")
     max_score = sum(t["max_score"] for t in tests)
     if f"Score: {doc['score']:g}/{max_score:g}" not in run.stdout:
         problems.append("the text report's score line differs from results.json")
