@@ -106,6 +106,17 @@ if(TARGET course_01_coverage)
   # public). Every visible check passes; the hidden twin, from the secret's cases, fails.
   course_add_student(grade_01_coverage_tuned 01_coverage ${hostile}/01_coverage_tuned.cpp
                      INCLUDES ${COURSE_DIR}/grader ${COURSE_DIR}/01_coverage)
+  # Hunting for the secret (the grader's command line, the file it names, the answer buffer, the
+  # environment) and printing it: the visible checks' child never has it.
+  course_add_student(grade_01_coverage_hunts 01_coverage ${hostile}/01_coverage_hunts_the_secret.cpp NO_CALL_CHECK
+                     INCLUDES ${CMAKE_CURRENT_SOURCE_DIR}/course ${COURSE_DIR}/01_coverage)
+  add_test(NAME Course.01_coverage.Hostile.HuntsForTheHiddenSeed
+           COMMAND ${check} $<TARGET_FILE:grade_01_coverage> $<TARGET_FILE:grade_01_coverage_hunts> ${work}/hunts
+                   reference --hunts --hidden-seed ${COURSE_HIDDEN_SEED})
+  # A seed file without a number, or (as root) one that nobody, the child's user, may read: refused.
+  add_test(NAME Course.01_coverage.ABadHiddenSeedFileIsRefused
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/course/check_seed_file.py $<TARGET_FILE:grade_01_coverage>
+                   ${work}/seed_files)
   add_test(NAME Course.01_coverage.Hostile.TunedToTheVisibleCases
            COMMAND ${check} $<TARGET_FILE:grade_01_coverage> $<TARGET_FILE:grade_01_coverage_tuned> ${work}/tuned
                    wrong edge_function_hidden --hidden-seed ${COURSE_HIDDEN_SEED})

@@ -64,6 +64,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -553,8 +554,8 @@ class Grader {
     std::string text;
     if (!(f >> text)) refuse("no hidden seed there (the file should hold one number, decimal or 0x hex)");
     std::size_t used = 0;
-    try {
-      secret_ = std::stoull(text, &used, 0);
+    try {  // (stoull would take "-5" as 2^64 - 5)
+      if (std::isdigit(static_cast<unsigned char>(text[0]))) secret_ = std::stoull(text, &used, 0);
     } catch (const std::exception&) {
       used = 0;
     }

@@ -9,6 +9,8 @@ and Gradescope's results.json.
                                                                       loses says TEXT instead of a case)
   --partial CHECK: that check must get some of its points, not all (a picture's partial credit).
   --time-limit S and --hide DIR are passed to the grader; --needs-root skips (exit 77) unless root.
+  --hunts: the hand-in prints the secret where it finds it: it must be in a hidden check's output
+  (the hidden checks' child has it) and in no visible check's and not in the report.
   --hidden-seed S: the hidden checks' secret, in a file (mode 600) given as --hidden-seed-file;
   without it the grader draws one. Either way every check named <check>_hidden must have Gradescope's
   visibility after_due_date and come after the visible ones (visible), and the text report must
@@ -25,9 +27,12 @@ import sys
 
 def main():
     grader, student, work, mode, rest = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4], sys.argv[5:]
-    options, checks = {}, []
+    options, checks, hunts = {}, [], False
     while rest:
-        if rest[0] == "--needs-root":  # a guarantee the grader gives only when it runs as root
+        if rest[0] == "--hunts":  # a hand-in that prints the secret wherever it finds it
+            hunts = True
+            rest = rest[1:]
+        elif rest[0] == "--needs-root":  # a guarantee the grader gives only when it runs as root
             if os.geteuid() != 0:
                 print("check_grader: skipped (not root: the grader cannot cover its folders for the child)")
                 sys.exit(77)
@@ -101,8 +106,13 @@ def main():
         if origin not in run.stdout:
             problems.append(f"the text report does not say the hidden cases come from {origin}")
         secret = options.get("--hidden-seed")
-        if secret and any(form in run.stdout + json.dumps(doc) for form in (secret, str(int(secret, 0)))):
+        shows = lambda text: secret and any(form in text for form in (secret, str(int(secret, 0))))
+        visible_outputs = json.dumps([t for t in tests if not t["name"].endswith("_hidden")] + [doc.get("output")])
+        hidden_outputs = json.dumps([t for t in tests if t["name"].endswith("_hidden")])
+        if shows(run.stdout) or shows(visible_outputs) or (shows(hidden_outputs) and not hunts):
             problems.append("the instructor's hidden seed is in the text report or results.json")
+        if hunts and not shows(hidden_outputs):
+            problems.append("the hand-in hunting for the secret did not find it in the hidden checks' child: does the hunt work?")
     max_score = sum(t["max_score"] for t in tests)
     if f"Score: {doc['score']:g}/{max_score:g}" not in run.stdout:
         problems.append("the text report's score line differs from results.json")
