@@ -1,4 +1,7 @@
-cmake_minimum_required(VERSION 3.25)
+# 3.22 (Ubuntu 22.04's) is the oldest CMake this file asks: nothing in it, cmake/ or course/ is
+# newer, and 3.23 to 3.25's policies (CMP0129 to CMP0140) touch nothing it does. Up to 3.25 each
+# policy is NEW, as it was when 3.25 was the minimum. (CMakePresets.json asks 3.25: the presets.)
+cmake_minimum_required(VERSION 3.22...3.25)
 project(glass VERSION 0.1.0 DESCRIPTION "A see-through software rasterizer" LANGUAGES CXX)
 
 option(GLASS_WERROR "Treat warnings as errors (CI turns this on)" OFF)

@@ -20,31 +20,26 @@ fail() {
 }
 [ -r /etc/os-release ] || fail "no /etc/os-release: which base image is this?"
 . /etc/os-release
-# GCC 11 (22.04's g++) cannot compile Glass (std::experimental::simd's bit casts); 22.04's
-# universe has g++-12. Glass's top-level CMakeLists.txt asks CMake 3.25; 22.04 has 3.22, so
-# there CMake comes from PyPI's cmake package (pip), the one thing not from the image's archive.
+# Each image's own g++ and CMake: GCC 11 builds Glass and its graders and grades as GCC 12 does
+# (Debian's g++-11, scripts/course_compilers.sh), and the library and the graders ask CMake 3.22,
+# 22.04's (the presets ask more, and grading does not use them).
 case "${ID}:${VERSION_ID}" in
-  debian:12)    compiler=g++    cmake_from=apt ;;
-  ubuntu:22.04) compiler=g++-12 cmake_from=pip ;;
-  ubuntu:24.04) compiler=g++    cmake_from=apt ;;  # GCC 13, CMake 3.28
+  debian:12)    compiler=g++ ;;  # GCC 12, CMake 3.25
+  ubuntu:22.04) compiler=g++ ;;  # GCC 11, CMake 3.22
+  ubuntu:24.04) compiler=g++ ;;  # GCC 13, CMake 3.28
   *) fail "base image ${PRETTY_NAME:-unknown} is not one this setup knows (Ubuntu 22.04 or 24.04, Debian 12)" ;;
 esac
-packages=("$compiler" make pkg-config python3 ca-certificates
+packages=("$compiler" cmake make pkg-config python3 ca-certificates
           libglm-dev libopenimageio-dev libtinyobjloader-dev libtinygltf-dev libmeshoptimizer-dev nlohmann-json3-dev)
-if [ "$cmake_from" = apt ]; then packages+=(cmake); else packages+=(python3-pip); fi
 export DEBIAN_FRONTEND=noninteractive
 apt-get update -qq || fail "apt-get update failed"
 missing=()
 for p in "${packages[@]}"; do apt-cache show "$p" >/dev/null 2>&1 || missing+=("$p"); done
 ((${#missing[@]} == 0)) || fail "${PRETTY_NAME} has no package named: ${missing[*]}"
 apt-get install -y -qq --no-install-recommends "${packages[@]}" || fail "apt-get install ${packages[*]} failed"
-env=()
-if [ "$cmake_from" = pip ]; then
-  python3 -m pip install -q 'cmake>=3.25,<4' || fail "pip install cmake (3.25 or later) failed"
-  env+=("export PATH=\"$(dirname "$(python3 -c 'import cmake, os; print(os.path.join(cmake.CMAKE_BIN_DIR, "cmake"))')"):\$PATH\"")
-fi
-env+=("export CXX=\"$(command -v "$compiler")\"")
-printf '%s\n' "${env[@]}" >grader.env  # run_autograder reads it
+echo "export CXX=\"$(command -v "$compiler")\"" >grader.env  # run_autograder reads it
+# The hidden checks' secret (make_bundle.sh's): root's alone; the student's code runs as nobody.
+if [ -f hidden_seed ]; then chmod 600 hidden_seed || fail "cannot make hidden_seed root's alone"; fi
 . ./grader.env
 cmake --version | head -1
 "$CXX" --version | head -1
