@@ -79,6 +79,8 @@ inline void check_mesh(const Mesh& m, const std::string& who) {
     if (!(finite(v.normal) && std::abs(glm::length(v.normal) - 1.0f) < 1e-4f))
       check(false, cat(at(), " has normal ", str(v.normal)));
     if (!finite(v.uv)) check(false, cat(at(), " has a non-finite uv"));
+    if (!(finite(v.color) && v.color.r >= 0 && v.color.g >= 0 && v.color.b >= 0 && v.color.a >= 0))
+      check(false, cat(at(), " has colour ", str(vec3(v.color)), ", alpha ", std::to_string(v.color.a)));
     const bool zero = v.tangent == vec4(0);
     if (!(zero || (finite(v.tangent) && std::abs(glm::length(vec3(v.tangent)) - 1.0f) < 1e-4f &&
                    std::abs(v.tangent.w) == 1.0f)))

@@ -8,6 +8,7 @@
 #include <error.hpp>
 #include <geometry/gltf.hpp>
 #include <scene/render.hpp>
+#include <scene/scene_file.hpp>
 
 #include "fuzz_util.hpp"
 
@@ -37,6 +38,16 @@ int fuzz_gltf(const std::uint8_t* data, std::size_t size) {
                          std::to_string(model.materials.size())));
       check_mesh(part.mesh, who);
     }
+  }
+
+  // model_scene: the file's first camera (or the framing) must be a camera render() accepts.
+  try {
+    const Scene framed = model_scene(file);
+    const Camera& c = framed.camera;
+    check(finite(c.eye) && finite(c.target) && finite(c.up) && std::isfinite(c.near) && std::isfinite(c.far) &&
+              c.near < c.far && c.near >= 0 && std::isfinite(c.fov_y_degrees) && framed.settings.width >= 1,
+          "model_scene made a camera with a non-finite or inverted number");
+  } catch (const Error&) {
   }
 
   Scene scene;

@@ -155,6 +155,37 @@ out("gltf", "sparse_accessor.gltf",
 out("gltf", "points_only.gltf", gltf([tri_pos], views[:1], accs[:1], [{"attributes": {"POSITION": 0}, "mode": 0}]))
 out("gltf", "no_buffer_view.gltf", gltf([tri_pos], views[:1], [{"componentType": 5126, "count": 3, "type": "VEC3"}],
                                         [{"attributes": {"POSITION": 0}}]))
+# COLOR_0 (float VEC4 and normalised u8 VEC4), KHR_materials_unlit, KHR_materials_emissive_strength,
+# a textureInfo's texCoord 1, and the cameras: one of each kind, placed by nodes.
+col_f = struct.pack("<12f", 1, 0, 0, 1, 0, 1, 0, 0.5, 0, 0, 1, 0.25)
+col_u8 = bytes([255, 0, 0, 255, 0, 255, 0, 128, 0, 0, 255, 64])
+out("gltf", "color0_unlit_emissive_strength.gltf",
+    gltf([buf + col_f + col_u8], views + [{"buffer": 0, "byteOffset": 152, "byteLength": 48},
+                                          {"buffer": 0, "byteOffset": 200, "byteLength": 12}],
+         accs + [acc(5, 5126, 3, "VEC4"), acc(6, 5121, 3, "VEC4", normalized=True)],
+         [{"attributes": dict(full, COLOR_0=5), "indices": 4, "material": 0},
+          {"attributes": {"POSITION": 0, "NORMAL": 1, "TEXCOORD_0": 2, "COLOR_0": 6}, "material": 1}],
+         {"materials": [{"name": "flat", "pbrMetallicRoughness": {"baseColorTexture": {"index": 0, "texCoord": 1}},
+                         "alphaMode": "MASK", "extensions": {"KHR_materials_unlit": {}}},
+                        {"name": "lamp", "emissiveFactor": [1, 0.5, 0.25],
+                         "extensions": {"KHR_materials_emissive_strength": {"emissiveStrength": 5}}}],
+          "textures": [{"source": 0}], "images": [{"uri": uri(png, "image/png")}],
+          "extensionsUsed": ["KHR_materials_unlit", "KHR_materials_emissive_strength"],
+          "extensionsRequired": ["KHR_materials_unlit"]}))
+out("gltf", "cameras.gltf",
+    gltf([tri_pos], views[:1], accs[:1], [{"attributes": {"POSITION": 0}}],
+         {"cameras": [{"name": "persp", "type": "perspective",
+                       "perspective": {"yfov": 0.8, "znear": 0.1, "zfar": 100, "aspectRatio": 1.5}},
+                      {"name": "ortho", "type": "orthographic",
+                       "orthographic": {"xmag": 2, "ymag": 1, "znear": 0, "zfar": 10}},
+                      {"type": "perspective", "perspective": {"yfov": 1.2, "znear": 0.01}}],
+          "scenes": [{"nodes": [0, 1]}]},
+         nodes=[{"mesh": 0}, {"camera": 0, "translation": [0, 0, 3], "children": [2, 3]},
+                {"camera": 1, "rotation": [0, 0.7071068, 0, 0.7071068]}, {"camera": 2, "scale": [2, 2, 2]}]))
+out("gltf", "camera_bad_yfov.gltf",
+    gltf([tri_pos], views[:1], accs[:1], [{"attributes": {"POSITION": 0}}],
+         {"cameras": [{"type": "perspective", "perspective": {"yfov": -1, "znear": 0.1}}], "scenes": [{"nodes": [0, 1]}]},
+         nodes=[{"mesh": 0}, {"camera": 0}]))
 out("gltf", "not_json.gltf", "{\"asset\": {\"version\": \"2.0\"}, \"meshes\": [")
 
 

@@ -329,6 +329,40 @@ TEST(FileMaterials, AGltfMaterialsFactorsTimesItsTexelsReachThePixel) {
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(centre[c], expected[c], 2e-6f) << c;
 }
 
+TEST(FileMaterials, KhrMaterialsUnlitIsGlassUnlitAndEmissiveStrengthScalesTheEmissive) {
+  {  // Unlit: the base colour factor times its texel, nothing else (the pbr textures dropped).
+    const fs::path file = textured_gltf("unlit", R"(,"extensions":{"KHR_materials_unlit":{}})");
+    const Scene prepared = prepare_scene(file_scene(file));
+    const MaterialDesc& m = prepared.objects[0].material;
+    EXPECT_EQ(m.shading, ShadingModel::unlit);
+    EXPECT_TRUE(m.base_color);
+    EXPECT_FALSE(m.metallic_roughness || m.occlusion || m.emissive_map);
+    const RenderResult r = render(file_scene(file));
+    ASSERT_EQ(r.variants, std::vector<std::string>{"unlit+texture"});
+    const vec4 t = stored("base.png");
+    const vec3 base = vec3(1, 0.5f, 0.25f) * vec3(srgb_to_linear(t.r), srgb_to_linear(t.g), srgb_to_linear(t.b));
+    const vec4 centre = r.image.at(16, 16);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(centre[c], base[c], 2e-6f) << c;
+  }
+  {
+    const fs::path file =
+        textured_gltf("emissive_strength", R"(,"extensions":{"KHR_materials_emissive_strength":{"emissiveStrength":6}})");
+    const Scene prepared = prepare_scene(file_scene(file));
+    EXPECT_EQ(prepared.objects[0].material.emissive, vec3(3, 1.5f, 0));  // emissiveFactor (0.5, 0.25, 0) × 6
+  }
+  {  // COLOR_0 multiplies the base colour: the file's mesh draws through the vertex_color variant.
+    Asset a;
+    a.prims = {gltf_quad(-1)};
+    a.prims[0].colors.assign(4, vec4(0.5f, 0.25f, 1, 1));
+    const RenderResult r = render(file_scene(gltf_asset::write_gltf(dir(), "vertex_colors", a)));
+    ASSERT_EQ(r.variants, std::vector<std::string>{"pbr+vertex_color"});
+    // No lights, ambient 1: a pixel is emissive (0) + 1 · base · occlusion (1), the base colour times COLOR_0.
+    a.prims[0].colors.clear();
+    const RenderResult white = render(file_scene(gltf_asset::write_gltf(dir(), "vertex_colors_white", a)));
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(r.image.at(16, 16)[c], white.image.at(16, 16)[c] * vec3(0.5f, 0.25f, 1)[c]) << c;
+  }
+}
+
 TEST(FileMaterials, TheScenesMaterialOverridesTheFilesKeyByKey) {
   const fs::path file = textured_gltf("overridden");
   const Scene scene = file_scene(file, R"({"from_file": true, "roughness": 0.9, "cull": "none", "emissive": [0, 0, 0]})");
@@ -550,6 +584,58 @@ TEST(FileMaterials, AMeshFileAloneIsFramedAndLit) {
   for (const vec4& p : r.image.pixels) drawn += p != scene.settings.background;
   EXPECT_GT(drawn, r.image.pixels.size() / 6);
   EXPECT_EQ(load_scene(write_obj("framed_obj", "newmtl framed_obj\nKd 1 1 1\n")).lights.directionals[0].color, vec3(1));
+}
+
+TEST(FileMaterials, AMeshFileIsFramedByItsBoundingSphereFittedToTheFieldOfView) {
+  // The bounding sphere (centre of the bounds, radius to the farthest vertex) just fits the vertical
+  // field of view: distance = radius / sin(22.5°).
+  const Scene scene = load_scene(textured_gltf("framed_sphere"));  // the quad (−1, −1) to (1, 1), z = 0
+  EXPECT_EQ(scene.camera.fov_y_degrees, 45.0f);
+  EXPECT_NEAR(glm::distance(scene.camera.eye, scene.camera.target), std::sqrt(2.0f) / std::sin(glm::radians(22.5f)), 1e-5f);
+  // An octahedron of radius 1: the sphere of its farthest vertex, not of its bounds' corners (√3).
+  const fs::path octahedron = dir() / "octahedron.obj";
+  std::ofstream(octahedron) << "v 1 0 0\nv -1 0 0\nv 0 1 0\nv 0 -1 0\nv 0 0 1\nv 0 0 -1\n"
+                               "f 1 3 5\nf 3 2 5\nf 2 4 5\nf 4 1 5\nf 3 1 6\nf 2 3 6\nf 4 2 6\nf 1 4 6\n";
+  const Scene o = load_scene(octahedron);
+  EXPECT_NEAR(glm::distance(o.camera.eye, o.camera.target), 1 / std::sin(glm::radians(22.5f)), 1e-5f);
+  // Drawn, its top and bottom vertices come within a few pixels of the frame's edges.
+  const RenderResult r = render(o, {.width = 80, .height = 60, .samples = 1});
+  int top = 60, bottom = -1;
+  for (int y = 0; y < 60; ++y)
+    for (int x = 0; x < 80; ++x)
+      if (r.image.at(x, y) != o.settings.background) top = std::min(top, y), bottom = std::max(bottom, y);
+  EXPECT_GT(bottom - top + 1, 60 * 0.8) << top << " to " << bottom;
+}
+
+TEST(FileMaterials, AGltfFilesOwnCameraIsTheDefaultAndCameraNPicksAnother) {
+  Asset a;
+  a.prims = {gltf_quad(-1)};
+  a.nodes = R"([{"mesh":0},{"camera":0,"translation":[0,0,4]},{"camera":1,"translation":[0,0,3]}])";
+  a.scenes = R"([{"nodes":[0,1,2]}])";
+  a.extra = R"("cameras":[{"name":"front","type":"perspective","perspective":{"yfov":0.5,"znear":0.5,"aspectRatio":2}},)"
+            R"({"name":"plan","type":"orthographic","orthographic":{"xmag":1.5,"ymag":1,"znear":0.1,"zfar":10}}],)";
+  const fs::path file = gltf_asset::write_gltf(dir(), "two_cameras", a);
+  const Scene first = load_scene(file);
+  EXPECT_EQ(first.camera.eye, vec3(0, 0, 4));
+  EXPECT_EQ(first.camera.target, vec3(0, 0, 0));  // down −Z, by the eye's distance from the origin (4)
+  EXPECT_NEAR(first.camera.fov_y_degrees, glm::degrees(0.5f), 1e-5f);
+  EXPECT_EQ(first.camera.near, 0.5f);
+  EXPECT_GT(first.camera.far, 5.0f);  // no zfar: beyond the farthest point of the bounds
+  EXPECT_EQ(first.settings.width, 1200);  // aspectRatio 2 at 600 pixels high
+  EXPECT_EQ(first.settings.height, 600);
+  const Scene plan = load_scene(file, {.camera = 1});
+  EXPECT_TRUE(plan.camera.orthographic);
+  EXPECT_EQ(plan.camera.ortho_height, 2.0f);
+  EXPECT_EQ(plan.camera.far, 10.0f);
+  EXPECT_EQ(plan.settings.width, 900);  // xmag / ymag = 1.5
+  // The ortho view 2 high sees the quad 2 high: it fills the image's height exactly.
+  const RenderResult r = render(plan, {.width = 30, .height = 20, .samples = 1});
+  EXPECT_NE(r.image.at(15, 0), plan.settings.background);
+  EXPECT_NE(r.image.at(15, 19), plan.settings.background);
+  EXPECT_EQ(r.image.at(0, 10), plan.settings.background);  // 3 wide: the quad's 2 leave the sides
+  const std::string e = error_of([&] { load_scene(file, {.camera = 2}); });
+  EXPECT_TRUE(contains(e, file.string() + ": camera 2 does not exist: the scene places 2 cameras (0 'front', 1 'plan')")) << e;
+  EXPECT_TRUE(contains(error_of([&] { load_scene(textured_gltf("no_cameras"), {.camera = 0}); }), "the scene places 0 cameras"));
 }
 
 // ---- the gallery: real assets from a Debian package, as their authors made them ----

@@ -283,6 +283,55 @@ TEST(GlassCliRender, AMeshFileIsRenderedAsAuthoredOrRefusedNamingItsMaterial) {
   EXPECT_FALSE(fs::exists(lost_image));
 }
 
+TEST(GlassCliRender, AMeshFileInCapitalsIsStillAMeshFile) {
+  const fs::path obj = out_dir() / "CLI_QUAD.OBJ";
+  std::ofstream(obj) << "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvn 0 0 1\nf 1//1 2//1 3//1 4//1\n";
+  const fs::path image = fresh("capitals.png");
+  const Outcome r = run_glass({"render", obj.string(), "-o", image.string(), "--size", "32x24", "-q"}, "capitals");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(image));
+}
+
+TEST(GlassCliRender, CameraPicksAGltfFilesCameraOrIsRefusedNamingTheCount) {
+  // A triangle and one perspective camera, as a .gltf with its buffer as a data URI.
+  const fs::path gltf = out_dir() / "cli_camera.gltf";
+  std::ofstream(gltf) << R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0,1]}],)"
+                         R"("nodes":[{"mesh":0},{"camera":0,"translation":[0,0,3]}],)"
+                         R"("cameras":[{"name":"front","type":"perspective","perspective":{"yfov":0.8,"znear":0.1}}],)"
+                         R"("meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],)"
+                         R"("buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,)"
+                         R"(AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}],)"
+                         R"("bufferViews":[{"buffer":0,"byteLength":36}],)"
+                         R"("accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"}]})";
+  const fs::path image = fresh("cli_camera.png");
+  const Outcome ok = run_glass({"render", gltf.string(), "--camera", "0", "-o", image.string(), "--size", "32x24", "-q"}, "camera_ok");
+  EXPECT_EQ(ok.code, 0) << ok.err;
+  EXPECT_TRUE(fs::exists(image));
+  const fs::path none = fresh("cli_camera_none.png");
+  const Outcome bad = run_glass({"render", gltf.string(), "--camera", "3", "-o", none.string()}, "camera_bad");
+  EXPECT_EQ(bad.code, 1) << bad.err;
+  EXPECT_TRUE(contains(bad.err, "cli_camera.gltf: camera 3 does not exist: the scene places 1 camera (0 'front')")) << bad.err;
+  EXPECT_FALSE(fs::exists(none));
+  const Outcome negative = run_glass({"render", gltf.string(), "--camera", "-1", "-o", none.string()}, "camera_negative");
+  EXPECT_EQ(negative.code, 2) << negative.err;
+  const Outcome scene = run_glass({"render", minimal_scene(), "--camera", "0", "-o", none.string()}, "camera_scene");
+  EXPECT_EQ(scene.code, 1) << scene.err;
+  EXPECT_TRUE(contains(scene.err, "a camera number picks a glTF file's own camera")) << scene.err;
+  EXPECT_FALSE(fs::exists(none));
+}
+
+TEST(GlassView, TheLoadersWarningsAreOnStderrAsGlassRenderPrintsThem) {
+  // Read before any window opens: without a display, the warnings are said, then the error.
+  const fs::path obj = out_dir() / "view_warned.obj";
+  std::ofstream(out_dir() / "view_warned.mtl") << "newmtl m\nKd 1 1 1\nd 0.5\n";
+  std::ofstream(obj) << "mtllib view_warned.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nusemtl m\nf 1 2 3\n";
+  const Outcome r = run_program(GLASS_CLI, {"view", obj.string()}, "view_warned", {}, {"DISPLAY", "WAYLAND_DISPLAY", "SDL_VIDEODRIVER"});
+  EXPECT_EQ(r.code, 1) << r.err;
+#ifdef GLASS_CLI_HAS_VIEW
+  EXPECT_TRUE(contains(r.err, "glass view: warning: " + obj.string() + ": material 'm' has d 0.5: drawn opaque")) << r.err;
+#endif
+}
+
 TEST(GlassCli, ASceneFileErrorExitsOneWithTheParsersMessage) {
   const fs::path image = fresh("syntax_error.png");
   const std::string scene = std::string(GLASS_SCENES_DIR) + "/bad/syntax_error.json";

@@ -47,6 +47,10 @@ struct Prim {
   int mode = 4;           // TRIANGLES
   int material = -1;
   bool uvs_u16 = false;  // TEXCOORD_0 as normalised unsigned shorts
+  std::vector<vec4> colors;      // COLOR_0, if any
+  int color_component = 5126;    // 5126 float; 5121, 5123 normalised u8, u16
+  bool color_vec3 = false;       // VEC3 (the alpha dropped) instead of VEC4
+  bool color_normalized = true;  // for u8 and u16 (false: not allowed by glTF)
 };
 
 // A whole asset: the primitives make mesh 0. Optional JSON arrays are written as given.
@@ -114,6 +118,25 @@ inline Built build(const Asset& a, bool glb) {
                       std::to_string(add_accessor(p.uvs.data(), p.uvs.size() * 8, p.uvs.size(), 5126, "VEC2", false));
       }
     }
+    if (!p.colors.empty()) {
+      const int n = p.color_vec3 ? 3 : 4;
+      std::vector<unsigned char> bytes;
+      for (vec4 c : p.colors)
+        for (int k = 0; k < n; ++k) {
+          if (p.color_component == 5126) {
+            const float f = c[k];
+            const auto* b = reinterpret_cast<const unsigned char*>(&f);
+            bytes.insert(bytes.end(), b, b + 4);
+          } else {
+            const std::uint32_t q = std::uint32_t(std::lround(c[k] * (p.color_component == 5121 ? 255.0f : 65535.0f)));
+            bytes.push_back((unsigned char)(q & 255));
+            if (p.color_component == 5123) bytes.push_back((unsigned char)(q >> 8));
+          }
+        }
+      attributes += R"(,"COLOR_0":)" + std::to_string(add_accessor(bytes.data(), bytes.size(), p.colors.size(),
+                                                                   p.color_component, p.color_vec3 ? "VEC3" : "VEC4",
+                                                                   p.color_component != 5126 && p.color_normalized));
+    }
     std::string prim = R"({"attributes":{)" + attributes + "}";
     if (p.index_type != 0) {
       std::vector<unsigned char> idx;
@@ -167,8 +190,7 @@ inline fs::path write_gltf_bin(const fs::path& dir, const std::string& name, con
 }
 
 // name.glb: the 12-byte header, a JSON chunk (space-padded) and a BIN chunk (zero-padded).
-inline fs::path write_glb(const fs::path& dir, const std::string& name, const Asset& a) {
-  Built b = build(a, true);
+inline fs::path write_glb(const fs::path& dir, const std::string& name, Built b) {
   while (b.json.size() % 4) b.json.push_back(' ');
   std::vector<unsigned char> out;
   const auto u32 = [&](std::uint32_t v) {
@@ -186,6 +208,9 @@ inline fs::path write_glb(const fs::path& dir, const std::string& name, const As
   const fs::path p = dir / (name + ".glb");
   write_bytes(p, out);
   return p;
+}
+inline fs::path write_glb(const fs::path& dir, const std::string& name, const Asset& a) {
+  return write_glb(dir, name, build(a, true));
 }
 
 }  // namespace gltf_asset

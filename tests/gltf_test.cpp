@@ -584,4 +584,226 @@ TEST(Gltf, ErrorsNameTheFileAndWhatIsWrong) {
   }
 }
 
+// ---- vertex colours, material extensions, required extensions ----
+
+TEST(Gltf, ARequiredExtensionGlassLacksIsNamedBeforeTinygltfsOwnError) {
+  // As a Draco encoder writes it: the accessors have no bufferView (the extension's bufferView holds
+  // the compressed data). tinygltf refuses indices without one as "accessor[3] invalid bufferView".
+  Asset a;
+  a.prims = {quad()};
+  a.extra = R"("extensionsUsed":["KHR_draco_mesh_compression"],"extensionsRequired":["KHR_draco_mesh_compression"],)";
+  for (const bool glb : {false, true}) {
+    gltf_asset::Built b = build(a, glb);
+    b.json = replaced(b.json, R"({"bufferView":3,"componentType":5123,"count":6,"type":"SCALAR"})",
+                      R"({"componentType":5123,"count":6,"type":"SCALAR"})");
+    fs::path p;
+    if (glb) {
+      p = gltf_asset::write_glb(dir(), "draco_required_first", b);
+    } else {
+      p = dir() / "draco_required_first.gltf";
+      write_text(p, replaced(b.json, "@URI@", "data:application/octet-stream;base64," + base64(b.bin)));
+    }
+    const std::string e = error_of(p);
+    EXPECT_TRUE(contains(e, p.string() + ": extensionsRequired names 'KHR_draco_mesh_compression' (Draco")) << e;
+    EXPECT_FALSE(contains(e, "tinygltf")) << e;
+  }
+  {  // Without the extension, the same file is tinygltf's error: the pre-read changes nothing else.
+    Asset plain;
+    plain.prims = {quad()};
+    gltf_asset::Built b = build(plain, false);
+    b.json = replaced(b.json, R"({"bufferView":3,"componentType":5123,"count":6,"type":"SCALAR"})",
+                      R"({"componentType":5123,"count":6,"type":"SCALAR"})");
+    const fs::path p = dir() / "indices_without_buffer_view.gltf";
+    write_text(p, replaced(b.json, "@URI@", "data:application/octet-stream;base64," + base64(b.bin)));
+    EXPECT_TRUE(contains(error_of(p), "tinygltf")) << error_of(p);
+  }
+  {  // A required extension that is not about compression has no word about buffers or images.
+    a.extra = R"("extensionsUsed":["KHR_materials_volume"],"extensionsRequired":["KHR_materials_volume"],)";
+    const std::string e = error_of(write_gltf("volume_required", a));
+    EXPECT_TRUE(contains(e, "extensionsRequired names 'KHR_materials_volume', which Glass does not support")) << e;
+    EXPECT_FALSE(contains(e, "uncompressed")) << e;
+  }
+}
+
+TEST(Gltf, UnlitAndEmissiveStrengthAreReadAndMayBeRequired) {
+  Asset a;
+  a.prims = {quad()};
+  a.prims[0].material = 0;
+  a.extra = R"("extensionsUsed":["KHR_materials_unlit","KHR_materials_emissive_strength"],)"
+            R"("extensionsRequired":["KHR_materials_unlit","KHR_materials_emissive_strength"],)";
+  a.materials = R"([{"emissiveFactor":[0.5,0.25,1],"extensions":{"KHR_materials_unlit":{},)"
+                R"("KHR_materials_emissive_strength":{"emissiveStrength":4}}}])";
+  const GltfModel m = glass::load_gltf(write_gltf("unlit_emissive", a));
+  ASSERT_EQ(m.materials.size(), 1u);
+  EXPECT_TRUE(m.materials[0].unlit);
+  EXPECT_EQ(m.materials[0].emissive_strength, 4.0f);
+  for (const std::string& w : m.warnings) EXPECT_FALSE(contains(w, "KHR_materials")) << w;  // not "ignored"
+  a.materials = R"([{"name":"plain"}])";
+  const GltfModel plain = glass::load_gltf(write_gltf("not_unlit", a));
+  EXPECT_FALSE(plain.materials[0].unlit);
+  EXPECT_EQ(plain.materials[0].emissive_strength, 1.0f);
+}
+
+TEST(Gltf, Color0IsReadAsLinearRgbaFromEveryTypeGltfAllows) {
+  const std::vector<vec4> colors = {{1, 0, 0, 1}, {0, 1, 0, 0.6f}, {0, 0, 1, 0.2f}, {0.4f, 0.4f, 0.4f, 1}};
+  struct Case {
+    int component;
+    bool vec3;
+    float tolerance;
+  };
+  for (const Case c : {Case{5126, false, 0}, Case{5126, true, 0}, Case{5121, false, 0.5f / 255}, Case{5123, false, 0.5f / 65535}}) {
+    SCOPED_TRACE(std::to_string(c.component) + (c.vec3 ? " VEC3" : " VEC4"));
+    Asset a;
+    a.prims = {quad()};
+    a.prims[0].colors = colors;
+    a.prims[0].color_component = c.component;
+    a.prims[0].color_vec3 = c.vec3;
+    const GltfModel m = glass::load_gltf(write_gltf("color0_" + std::to_string(c.component) + (c.vec3 ? "_vec3" : ""), a));
+    ASSERT_EQ(m.meshes.size(), 1u);
+    EXPECT_TRUE(m.meshes[0].has_colors);
+    ASSERT_EQ(m.meshes[0].mesh.vertices.size(), 4u);
+    for (std::size_t i = 0; i < 4; ++i) {
+      const vec4 want = c.vec3 ? vec4(vec3(colors[i]), 1) : colors[i];
+      const vec4 got = m.meshes[0].mesh.vertices[i].color;
+      for (int k = 0; k < 4; ++k) EXPECT_NEAR(got[k], want[k], c.tolerance) << "vertex " << i << " component " << k;
+    }
+  }
+  Asset a;
+  a.prims = {quad()};
+  const GltfModel none = glass::load_gltf(write_gltf("no_color0", a));
+  EXPECT_FALSE(none.meshes[0].has_colors);
+  for (const glass::MeshVertex& v : none.meshes[0].mesh.vertices) EXPECT_EQ(v.color, vec4(1));
+  // Flat normals (no NORMAL) split the vertices: each copy keeps its colour.
+  a.prims[0].normals.clear();
+  a.prims[0].colors = colors;
+  const GltfModel flat = glass::load_gltf(write_gltf("color0_flat", a));
+  ASSERT_EQ(flat.meshes[0].mesh.vertices.size(), 6u);
+  EXPECT_EQ(flat.meshes[0].mesh.vertices[3].color, colors[0]);  // the second triangle's first corner, vertex 0
+}
+
+TEST(Gltf, BadColoursAndMaterialExtensionsAreRefusedNamingTheFileAndWhere) {
+  const auto color_error = [](const std::string& name, int component, bool normalized, vec4 first) {
+    Asset a;
+    a.prims = {quad()};
+    a.prims[0].colors = {first, vec4(1), vec4(1), vec4(1)};
+    a.prims[0].color_component = component;
+    a.prims[0].color_normalized = normalized;
+    const fs::path p = write_gltf(name, a);
+    return std::make_pair(p, error_of(p));
+  };
+  {
+    const auto [p, e] = color_error("color0_u8_not_normalized", 5121, false, vec4(1));
+    EXPECT_TRUE(contains(e, p.string() + ": the COLOR_0 of primitive 0 of mesh 0 'm' (accessor 3) has component type 5121"))
+        << e;
+  }
+  {
+    const auto [p, e] = color_error("color0_nan", 5126, true, vec4(1, std::numeric_limits<float>::quiet_NaN(), 0, 1));
+    EXPECT_TRUE(contains(e, p.string() + ": primitive 0 of mesh 0 'm': COLOR_0 0 has component 1 nan")) << e;
+  }
+  {
+    const auto [p, e] = color_error("color0_negative", 5126, true, vec4(1, 1, -0.5f, 1));
+    EXPECT_TRUE(contains(e, "COLOR_0 0 has component 2 -0.5 (a colour is finite and at least 0)")) << e;
+  }
+  {  // COLOR_0 as a SCALAR (the accessor of TEXCOORD_0's index type is reused: any wrong type will do).
+    Asset a;
+    a.prims = {quad()};
+    std::string text = replaced(build(a, false).json, "@URI@", "data:application/octet-stream;base64," + base64(build(a, false).bin));
+    text = replaced(text, R"("TEXCOORD_0":2)", R"("TEXCOORD_0":2,"COLOR_0":3)");
+    const fs::path p = dir() / "color0_scalar.gltf";
+    write_text(p, text);
+    const std::string e = error_of(p);
+    EXPECT_TRUE(contains(e, p.string() + ": the COLOR_0 of primitive 0 of mesh 0 'm' (accessor 3) has type SCALAR")) << e;
+  }
+  const auto material_error = [](const std::string& name, const std::string& material) {
+    Asset a;
+    a.prims = {quad()};
+    a.prims[0].material = 0;
+    a.materials = "[" + material + "]";
+    const fs::path p = write_gltf(name, a);
+    return std::make_pair(p, error_of(p));
+  };
+  for (const char* strength : {"-1", "\"4\"", "1e39"}) {
+    const auto [p, e] = material_error(std::string("emissive_strength_") + (strength[0] == '-' ? "negative" : strength[0] == '"' ? "text" : "huge"),
+                                       std::string(R"({"name":"lamp","emissiveFactor":[1,1,1],"extensions":{"KHR_materials_emissive_strength":{"emissiveStrength":)") +
+                                           strength + "}}}");
+    EXPECT_TRUE(contains(e, p.string() + ": material 0 'lamp': KHR_materials_emissive_strength.emissiveStrength")) << e;
+  }
+}
+
+// ---- cameras ----
+
+Asset with_cameras(const std::string& cameras, const std::string& camera_nodes) {
+  Asset a;
+  a.prims = {quad()};
+  a.nodes = R"([{"mesh":0},)" + camera_nodes + "]";
+  a.scenes = R"([{"nodes":[0,1]}])";
+  a.extra = R"("cameras":)" + cameras + ",";
+  return a;
+}
+
+TEST(Gltf, CamerasTheScenePlacesAreReadInWorldSpace) {
+  // Camera 1 (orthographic) on node 1, camera 0 on its child, node 2: the walk meets 1 first. Node 1
+  // turns 90° about +y (quaternion (0, sin 45°, 0, cos 45°)), so −Z looks along −x; node 2 moves 2 along z.
+  const Asset a = with_cameras(
+      R"([{"name":"near","type":"perspective","perspective":{"yfov":0.7,"znear":0.1,"zfar":50,"aspectRatio":1.5}},)"
+      R"({"name":"plan","type":"orthographic","orthographic":{"xmag":3,"ymag":2,"znear":0,"zfar":20}}])",
+      R"({"camera":1,"translation":[5,0,0],"rotation":[0,0.70710678,0,0.70710678],"children":[2]},)"
+      R"({"camera":0,"translation":[0,0,2]})");
+  const GltfModel m = glass::load_gltf(write_gltf("cameras", a));
+  ASSERT_EQ(m.cameras.size(), 2u);
+  const glass::GltfCamera& plan = m.cameras[0];
+  EXPECT_EQ(plan.index, 1);
+  EXPECT_EQ(plan.node, 1);
+  EXPECT_EQ(plan.name, "plan");
+  EXPECT_TRUE(plan.orthographic);
+  EXPECT_EQ(plan.xmag, 3.0f);
+  EXPECT_EQ(plan.ymag, 2.0f);
+  EXPECT_EQ(plan.zfar, 20.0f);
+  EXPECT_NEAR(glm::distance(plan.eye, vec3(5, 0, 0)), 0, 1e-6f);
+  EXPECT_NEAR(glm::distance(plan.forward, vec3(-1, 0, 0)), 0, 1e-6f);
+  EXPECT_NEAR(glm::distance(plan.up, vec3(0, 1, 0)), 0, 1e-6f);
+  const glass::GltfCamera& near = m.cameras[1];
+  EXPECT_EQ(near.index, 0);
+  EXPECT_FALSE(near.orthographic);
+  EXPECT_EQ(near.yfov, 0.7f);
+  EXPECT_EQ(near.znear, 0.1f);
+  EXPECT_EQ(near.aspect_ratio, 1.5f);
+  EXPECT_NEAR(glm::distance(near.eye, vec3(7, 0, 0)), 0, 1e-5f);  // the child's +z is the parent's +x
+  // No zfar and no aspectRatio: both absent.
+  const GltfModel open = glass::load_gltf(write_gltf(
+      "camera_infinite", with_cameras(R"([{"type":"perspective","perspective":{"yfov":1,"znear":0.5}}])", R"({"camera":0})")));
+  ASSERT_EQ(open.cameras.size(), 1u);
+  EXPECT_FALSE(open.cameras[0].zfar);
+  EXPECT_FALSE(open.cameras[0].aspect_ratio);
+  // A camera no node places is not listed.
+  EXPECT_TRUE(glass::load_gltf(write_gltf("camera_unplaced", with_cameras(R"([{"type":"perspective","perspective":{"yfov":1,"znear":0.5}}])", R"({})")))
+                  .cameras.empty());
+}
+
+TEST(Gltf, ACameraOutOfGltfsRangesIsRefusedNamingTheFileAndTheCamera) {
+  struct Case {
+    const char* name;
+    const char* camera;
+    const char* says;
+  };
+  for (const Case c : {
+           Case{"yfov_zero", R"("perspective":{"yfov":0,"znear":0.1})", "yfov 0 must be more than 0"},
+           Case{"yfov_negative", R"("perspective":{"yfov":-1,"znear":0.1})", "yfov -1 must be more than 0"},
+           Case{"yfov_huge", R"("perspective":{"yfov":4,"znear":0.1})", "yfov 4 must be more than 0 and less than pi"},
+           Case{"znear_negative", R"("perspective":{"yfov":1,"znear":-0.1})", "znear -0.1 must be more than 0"},
+           Case{"zfar_before_znear", R"("perspective":{"yfov":1,"znear":2,"zfar":1})", "zfar 1 must be more than znear 2"},
+           Case{"aspect_negative", R"("perspective":{"yfov":1,"znear":1,"aspectRatio":-2})", "aspectRatio -2 must be more than 0"},
+           Case{"ortho_zero", R"("type":"orthographic","orthographic":{"xmag":0,"ymag":1,"znear":0,"zfar":1})",
+                "xmag and ymag must not be 0"},
+       }) {
+    SCOPED_TRACE(c.name);
+    const std::string camera = std::string(R"([{"name":"eye",)") +
+                               (std::string(c.camera).find("orthographic") == std::string::npos ? R"("type":"perspective",)" : "") +
+                               c.camera + "}]";
+    const fs::path p = write_gltf(std::string("camera_") + c.name, with_cameras(camera, R"({"camera":0})"));
+    const std::string e = error_of(p);
+    EXPECT_TRUE(contains(e, p.string() + ": camera 0 'eye': " + c.says)) << e;
+  }
+}
+
 }  // namespace

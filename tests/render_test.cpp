@@ -2,6 +2,7 @@
 // draws, bit for bit; supersampling is a box filter over a finer render; render_with draws a
 // caller's shader on the same scene; bad options are errors naming the value.
 #include <gmock/gmock.h>
+#include <fstream>
 #include <gtest/gtest.h>
 
 #include <glass.hpp>
@@ -140,6 +141,76 @@ TEST(Render, UnlitDrawsTheDiffuseColourTimesTheTexture) {
   Image half(2, 2, vec4(0.5f, 0.5f, 0.5f, 1));
   scene.objects[0].material.base_color = TextureSlot{.texture = std::make_shared<const Texture>(half)};
   EXPECT_EQ(render(scene).image.at(48, 36), vec4(0.35f, 0.25f, 0.15f, 1.0f));
+}
+
+bool drawn(const Image& image, vec4 background) {
+  for (const vec4& p : image.pixels)
+    if (p != background) return true;
+  return false;
+}
+
+// A sphere mesh with every vertex's colour `c` (MeshVertex::color).
+std::shared_ptr<const Mesh> sphere_colored(vec4 c) {
+  Mesh m = make_uv_sphere(24, 12);
+  for (MeshVertex& v : m.vertices) v.color = c;
+  return std::make_shared<const Mesh>(std::move(m));
+}
+
+TEST(Render, VertexColoursMultiplyTheBaseColourInUnlitPhongAndPbr) {
+  // One colour at every vertex: interpolated exactly (a_0 + μ(a_1 − a_0) with equal a_i), so the
+  // image is the one of a material whose colour is the product, bit for bit; a white texture
+  // multiplies by 1 (with the uv varyings of the textured variants).
+  const vec4 c(0.5f, 0.75f, 0.25f, 1.0f);
+  for (const ShadingModel model : {ShadingModel::unlit, ShadingModel::phong, ShadingModel::pbr})
+    for (const bool textured : {false, true}) {
+      SCOPED_TRACE(std::string(shading_model_name(model)) + (textured ? " textured" : ""));
+      Scene colored = sphere_scene(model);
+      if (textured)
+        colored.objects[0].material.base_color = TextureSlot{.texture = std::make_shared<const Texture>(Image(4, 4, vec4(1)))};
+      Scene product = colored;
+      colored.objects[0].mesh = sphere_colored(c);
+      product.objects[0].mesh = sphere_colored(vec4(1));  // white: no vertex_color variant
+      product.objects[0].material.material.diffuse *= vec3(c);
+      const RenderResult a = render(colored), b = render(product);
+      ASSERT_EQ(a.variants.size(), 1u);
+      EXPECT_EQ(a.variants[0], b.variants[0] + "+vertex_color");
+      EXPECT_TRUE(same_pixels(a.image, b.image));
+      EXPECT_TRUE(drawn(a.image, colored.settings.background));
+      // The colour's varying (rgb; pbr rgba) is interpolated only in the coloured variant: the
+      // counter grows by a whole multiple of its floats for each fragment shaded.
+      const std::uint64_t extra = model == ShadingModel::pbr ? 4 : 3;
+      const std::uint64_t more = a.counters.varying_floats_interpolated - b.counters.varying_floats_interpolated;
+      EXPECT_GT(more, 0u);
+      EXPECT_EQ(more % (extra * a.stats.fragments_shaded), 0u) << more;
+    }
+}
+
+TEST(Render, AVertexColoursAlphaDecidesAPbrMaskAndOtherModelsWarn) {
+  Scene scene = sphere_scene(ShadingModel::pbr);
+  scene.objects[0].material.alpha_mode = AlphaMode::mask;
+  scene.objects[0].material.alpha_cutoff = 0.5f;
+  scene.objects[0].mesh = sphere_colored(vec4(1, 1, 1, 0.25f));  // below the cutoff: every fragment discarded
+  const RenderResult masked = render(scene);
+  for (const vec4& p : masked.image.pixels) ASSERT_EQ(p, scene.settings.background);
+  scene.objects[0].mesh = sphere_colored(vec4(1, 1, 1, 0.75f));
+  EXPECT_TRUE(drawn(render(scene).image, scene.settings.background));
+
+  Scene flat = sphere_scene(ShadingModel::flat);
+  const Image plain = render(flat).image;
+  flat.objects[0].mesh = sphere_colored(vec4(1, 0, 0, 1));
+  const RenderResult r = render(flat);
+  EXPECT_TRUE(same_pixels(r.image, plain));  // not drawn under flat
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_THAT(r.warnings[0], ::testing::HasSubstr("objects[0] ('ball'): its vertex colours (COLOR_0) are not drawn under shading flat"));
+}
+
+TEST(Render, AMeshFileIsKnownByItsExtensionInAnyCase) {
+  const std::filesystem::path obj = testing::output_dir() / "UPPER_CASE_QUAD.OBJ";
+  std::ofstream(obj) << "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvn 0 0 1\nf 1//1 2//1 3//1 4//1\n";
+  Scene scene = sphere_scene(ShadingModel::unlit);
+  scene.objects[0].mesh = MeshFile{obj};
+  const RenderResult r = render(scene);
+  EXPECT_EQ(r.image.at(48, 36), vec4(0.7f, 0.5f, 0.3f, 1.0f));
 }
 
 TEST(Render, SupersamplingIsABoxFilterOverTheFinerRender) {

@@ -387,6 +387,69 @@ TEST(WideFragment, EverySceneFileRendersTheSameBothWays) {
   EXPECT_GE(scenes, 5);
 }
 
+// A sphere whose vertex colours (MeshVertex::color, glTF's COLOR_0) change over it, alpha too.
+std::shared_ptr<const glass::Mesh> colored_sphere() {
+  glass::Mesh m = glass::make_uv_sphere(24, 12);
+  for (glass::MeshVertex& v : m.vertices)
+    v.color = vec4(0.5f + 0.5f * v.position.x, 0.5f + 0.5f * v.position.y, 0.75f, 0.5f + 0.5f * v.position.z);
+  return std::make_shared<const glass::Mesh>(std::move(m));
+}
+
+// Every vertex_color variant (render_variants.hpp's table: unlit, phong and pbr, with and without
+// a texture, phong with and without specular, pbr with and without a normal map and a MASK that the
+// colours' alpha decides) through render(), both ways, at two threads.
+TEST(WideFragment, EveryVertexColourVariantRendersTheSameBothWays) {
+  glass::Image texels(8, 8), bumps(8, 8);
+  for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < 8; ++x) {
+      texels.at(x, y) = vec4(0.3f + 0.08f * float(x), 0.9f - 0.1f * float(y), 0.5f, 1);
+      bumps.at(x, y) = vec4(0.5f + 0.05f * float(x - 4), 0.5f + 0.05f * float(y - 4), 1, 1);
+    }
+  const auto texture = [](const glass::Image& i) {
+    return glass::TextureSlot{.texture = std::make_shared<const glass::Texture>(i)};
+  };
+  int variants = 0;
+  for (const glass::ShadingModel model : {glass::ShadingModel::unlit, glass::ShadingModel::phong, glass::ShadingModel::pbr})
+    for (const bool textured : {false, true})
+      for (const bool other_axis : {false, true}) {  // phong: specular; pbr: a normal map and MASK; unlit: none
+        if (model == glass::ShadingModel::unlit && other_axis) continue;
+        glass::Scene scene;
+        scene.settings.width = 96, scene.settings.height = 72;
+        scene.camera.eye = {0.3f, 0.4f, 3.2f};
+        scene.lights.ambient = vec3(0.1f);
+        scene.lights.points.push_back({.position = {2, 2, 2}, .color = {0.8f, 0.7f, 0.6f}, .linear = 0.1f});
+        glass::SceneObject ball{.name = "ball", .mesh = colored_sphere()};
+        glass::MaterialDesc& m = ball.material;
+        m.shading = model;
+        m.material.diffuse = {0.9f, 0.8f, 0.7f};
+        m.material.specular = vec3(model == glass::ShadingModel::phong && other_axis ? 0.5f : 0.0f);
+        if (textured) m.base_color = texture(texels);
+        if (model == glass::ShadingModel::pbr && other_axis) {
+          m.normal_map = texture(bumps);
+          m.alpha_mode = glass::AlphaMode::mask;
+          m.alpha_cutoff = 0.4f;
+        }
+        scene.objects.push_back(ball);
+        SCOPED_TRACE(std::string(glass::shading_model_name(model)) + (textured ? " textured" : "") +
+                     (other_axis ? " (specular or normal map)" : ""));
+        glass::RenderOptions options{.threads = 2};
+        options.shading = ShadingPath::scalar;
+        const glass::RenderResult scalar = glass::render(scene, options);
+        options.shading = ShadingPath::wide;
+        const glass::RenderResult wide = glass::render(scene, options);
+        ASSERT_EQ(scalar.variants.size(), 1u);
+        EXPECT_NE(scalar.variants[0].find("+vertex_color"), std::string::npos) << scalar.variants[0];
+        EXPECT_EQ(scalar.variants, wide.variants);
+        EXPECT_TRUE(std::memcmp(scalar.image.pixels.data(), wide.image.pixels.data(),
+                                scalar.image.pixels.size() * sizeof(vec4)) == 0);
+        EXPECT_EQ(scalar.stats, wide.stats);
+        EXPECT_EQ(scalar.counters, wide.counters);
+        EXPECT_GT(scalar.stats.fragments_shaded, 1000u);
+        ++variants;
+      }
+  EXPECT_EQ(variants, 10);
+}
+
 // The contract's own example (shader.hpp's header), and a user shader with only a
 // scalar fragment(): the first takes the wide path when asked, the second never does.
 std::atomic<int> wide_calls{0};

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
+#include <nlohmann/json.hpp>
 #include <limits>
 #include <map>
 #include <set>
@@ -35,6 +36,16 @@ using detail::in_quotes;
 std::string num(std::size_t n) { return std::to_string(n); }
 std::string num(int n) { return std::to_string(n); }
 
+// "material 2 'Skin'" ("material 2" without a name), built by appending: GCC 12 at -O3 warns
+// falsely (-Wrestrict) on " " + in_quotes(name).
+template <class N>
+std::string named(const char* kind, N index, const std::string& name) {
+  std::string s = kind;
+  s.append(" ").append(num(index));
+  if (!name.empty()) s.append(" ").append(in_quotes(name));
+  return s;
+}
+
 // tinygltf's image callback: decode nothing. A data-URI image keeps its encoded bytes
 // (tinygltf would otherwise drop them); external files and bufferView images are read by
 // Glass itself, through load_image, after parsing.
@@ -46,16 +57,65 @@ bool keep_encoded_bytes(tinygltf::Image* image, const int, std::string*, std::st
 }
 
 // Extensions Glass understands well enough to honour when a file requires them.
-// KHR_mesh_quantization only widens the accessor types, which the reader below decodes.
-const std::set<std::string> kSupportedRequired = {"KHR_mesh_quantization", "KHR_texture_transform"};
+// KHR_mesh_quantization only widens the accessor types, which the reader below decodes;
+// KHR_materials_unlit and KHR_materials_emissive_strength are read into GltfMaterial.
+const std::set<std::string> kSupportedRequired = {"KHR_mesh_quantization", "KHR_texture_transform",
+                                                  "KHR_materials_unlit", "KHR_materials_emissive_strength"};
 
+// What an extension Glass lacks would have needed; compressions and image formats also say what
+// Glass reads instead.
 std::string why_unsupported(const std::string& ext) {
-  if (ext == "KHR_draco_mesh_compression") return " (Draco-compressed geometry)";
-  if (ext == "EXT_meshopt_compression") return " (meshoptimizer-compressed buffers)";
-  if (ext == "KHR_texture_basisu") return " (Basis Universal / KTX2 textures)";
-  if (ext == "EXT_texture_webp") return " (WebP textures)";
-  if (ext == "KHR_texture_transform") return " (uv transforms)";
+  if (ext == "KHR_draco_mesh_compression") return " (Draco-compressed geometry; Glass reads uncompressed buffers only)";
+  if (ext == "EXT_meshopt_compression") return " (meshoptimizer-compressed buffers; Glass reads uncompressed buffers only)";
+  if (ext == "KHR_texture_basisu") return " (Basis Universal / KTX2 textures; Glass reads PNG and JPEG images only)";
+  if (ext == "EXT_texture_webp") return " (WebP textures; Glass reads PNG and JPEG images only)";
   return "";
+}
+
+// Refuses a file whose extensionsRequired names an extension Glass lacks, naming every one.
+void check_required(const std::vector<std::string>& required, const Path& path) {
+  std::string unsupported;
+  for (const std::string& ext : required) {
+    if (kSupportedRequired.count(ext)) continue;
+    if (!unsupported.empty()) unsupported += ", ";
+    unsupported += in_quotes(ext) + why_unsupported(ext);
+  }
+  if (!unsupported.empty())
+    throw Error(path.string() + ": extensionsRequired names " + unsupported + ", which Glass does not support");
+}
+
+// The file's extensionsRequired, read before tinygltf parses it: tinygltf fails on what a required
+// extension changes (a Draco primitive's accessors have no bufferView) with an error that does not
+// name the extension. A .glb's JSON is its first chunk (Binary glTF: a 12-byte header, then the
+// chunk's length, its type "JSON" and the text). What is not readable JSON is left to tinygltf's error.
+std::vector<std::string> extensions_required(const Path& path, bool binary) {
+  std::ifstream in(path, std::ios::binary);
+  std::string text;
+  if (binary) {
+    unsigned char header[20] = {};
+    in.read(reinterpret_cast<char*>(header), sizeof header);
+    if (in.gcount() != sizeof header || std::memcmp(header + 16, "JSON", 4) != 0) return {};
+    const std::uint32_t length = std::uint32_t(header[12]) | std::uint32_t(header[13]) << 8 |
+                                 std::uint32_t(header[14]) << 16 | std::uint32_t(header[15]) << 24;
+    std::error_code ec;
+    const std::uintmax_t size = std::filesystem::file_size(path, ec);
+    if (ec || length > size - sizeof header) return {};
+    text.resize(length);
+    in.read(text.data(), std::streamsize(length));
+    if (in.gcount() != std::streamsize(length)) return {};
+  } else {
+    std::ostringstream all;
+    all << in.rdbuf();
+    text = all.str();
+  }
+  const nlohmann::json j = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+  std::vector<std::string> names;
+  if (!j.is_object()) return names;
+  const auto it = j.find("extensionsRequired");
+  if (it == j.end() || !it->is_array()) return names;
+  for (const nlohmann::json& e : *it)
+    if (e.is_string()) names.push_back(e.get<std::string>());
+  return names;
 }
 
 // Percent-decoding of a relative URI (glTF's uris are RFC 3986: a space is %20).
@@ -220,16 +280,7 @@ class Loader {
   }
 
   void check_required_extensions() {
-    std::string unsupported;
-    for (const std::string& ext : m_.extensionsRequired) {
-      if (kSupportedRequired.count(ext)) continue;
-      if (!unsupported.empty()) unsupported += ", ";
-      unsupported += in_quotes(ext);
-      unsupported += why_unsupported(ext);
-    }
-    if (!unsupported.empty())
-      fail("extensionsRequired names " + unsupported +
-           ", which Glass does not support (it reads uncompressed buffers and PNG or JPEG images only)");
+    check_required(m_.extensionsRequired, path_);
     // Optional extensions degrade gracefully by design, but what they would change is lost.
     for (const std::string& ext : m_.extensionsUsed)
       if (!kSupportedRequired.count(ext)) warn("extension " + in_quotes(ext) + why_unsupported(ext) + " is ignored");
@@ -240,7 +291,7 @@ class Loader {
   void load_materials() {
     for (std::size_t i = 0; i < m_.materials.size(); ++i) {
       const tinygltf::Material& src = m_.materials[i];
-      const std::string where = "material " + num(i) + (src.name.empty() ? std::string() : " " + in_quotes(src.name));
+      const std::string where = named("material", i, src.name);
       GltfMaterial mat;
       mat.name = src.name;
       const tinygltf::PbrMetallicRoughness& pbr = src.pbrMetallicRoughness;
@@ -257,10 +308,11 @@ class Loader {
       mat.double_sided = src.doubleSided;
       mat.normal_scale = float(src.normalTexture.scale);
       mat.occlusion_strength = float(src.occlusionTexture.strength);
+      material_extensions(src.extensions, mat, where);
       check_factors(mat, where);
       const auto load = [&](const auto& info, ColorRole role, const char* name, std::optional<Texture>& out,
                             SamplerState& sampler, UvTransform& transform, std::string& source) {
-        if (info.index < 0) return;
+        if (info.index < 0 || !options_.textures) return;
         const std::string what = std::string("the ") + name + " of " + where;
         out = texture(info.index, info.texCoord, role, what, source);
         sampler = sampler_of(info.index, what);
@@ -280,6 +332,24 @@ class Loader {
     }
   }
 
+  // KHR_materials_unlit (an object, its presence the whole meaning) and
+  // KHR_materials_emissive_strength ({"emissiveStrength": a number ≥ 0, default 1}).
+  void material_extensions(const tinygltf::ExtensionMap& extensions, GltfMaterial& m, const std::string& where) const {
+    if (const auto it = extensions.find("KHR_materials_unlit"); it != extensions.end()) {
+      if (!it->second.IsObject()) fail(where + ": its KHR_materials_unlit is not an object");
+      m.unlit = true;
+    }
+    if (const auto it = extensions.find("KHR_materials_emissive_strength"); it != extensions.end()) {
+      const tinygltf::Value& e = it->second;
+      if (!e.IsObject()) fail(where + ": its KHR_materials_emissive_strength is not an object");
+      if (e.Has("emissiveStrength")) {
+        const tinygltf::Value& v = e.Get("emissiveStrength");
+        if (!v.IsNumber()) fail(where + ": KHR_materials_emissive_strength.emissiveStrength is not a number");
+        m.emissive_strength = float(v.GetNumberAsDouble());
+      }
+    }
+  }
+
   // glTF's ranges ("Materials"): a factor outside them, or NaN, names the material and the value.
   void check_factors(const GltfMaterial& m, const std::string& where) const {
     const auto unit = [&](const char* name, float x) {
@@ -292,6 +362,13 @@ class Loader {
     for (int c = 0; c < 3; ++c)
       if (!(m.emissive_factor[c] >= 0 && std::isfinite(m.emissive_factor[c])))
         fail(where + ": emissiveFactor " + number(m.emissive_factor[c]) + " must be finite and at least 0");
+    if (!(m.emissive_strength >= 0 && std::isfinite(m.emissive_strength)))
+      fail(where + ": KHR_materials_emissive_strength.emissiveStrength " + number(m.emissive_strength) +
+           " must be finite and at least 0");
+    for (int c = 0; c < 3; ++c)
+      if (!std::isfinite(m.emissive_factor[c] * m.emissive_strength))
+        fail(where + ": emissiveFactor " + number(m.emissive_factor[c]) + " times emissiveStrength " +
+             number(m.emissive_strength) + " is not a finite float");
     if (!std::isfinite(m.normal_scale)) fail(where + ": normalTexture.scale " + number(m.normal_scale) + " is not finite");
     if (!(m.alpha_cutoff >= 0) || !std::isfinite(m.alpha_cutoff))
       fail(where + ": alphaCutoff " + number(m.alpha_cutoff) + " must be finite and at least 0");
@@ -519,12 +596,63 @@ class Loader {
     on_path_[std::size_t(index)] = true;
     const tinygltf::Node& n = m_.nodes[std::size_t(index)];
     const dmat4 world = parent * local_matrix(n);
+    if (n.camera >= 0) add_camera(n.camera, index, world);
     if (n.mesh >= 0) {
       if (n.skin >= 0) warn("node " + num(index) + " is skinned; Glass draws its mesh in the bind pose");
       add_mesh(n.mesh, index, world);
     }
     for (int c : n.children) visit(c, world, "node " + num(index));
     on_path_[std::size_t(index)] = false;
+  }
+
+  // glTF "Cameras": the camera looks down its node's −Z, +Y up; its numbers within the spec's ranges.
+  void add_camera(int camera, int node, const dmat4& world) {
+    if (std::size_t(camera) >= m_.cameras.size())
+      fail("node " + num(node) + " names camera " + num(camera) + " of " + num(m_.cameras.size()));
+    const tinygltf::Camera& c = m_.cameras[std::size_t(camera)];
+    const std::string where = named("camera", camera, c.name);
+    GltfCamera out;
+    out.name = c.name, out.index = camera, out.node = node;
+    const auto finite = [&](const char* name, double x) {
+      if (!std::isfinite(x)) fail(where + ": " + name + " " + number(x) + " is not finite");
+      return float(x);
+    };
+    if (c.type == "perspective") {
+      const tinygltf::PerspectiveCamera& p = c.perspective;
+      out.yfov = finite("yfov", p.yfov);
+      out.znear = finite("znear", p.znear);
+      if (!(out.yfov > 0 && out.yfov < 3.14159265f))
+        fail(where + ": yfov " + number(p.yfov) + " must be more than 0 and less than pi (radians)");
+      if (!(out.znear > 0)) fail(where + ": znear " + number(p.znear) + " must be more than 0");
+      if (p.aspectRatio != 0) {  // tinygltf's 0: not given
+        out.aspect_ratio = finite("aspectRatio", p.aspectRatio);
+        if (!(*out.aspect_ratio > 0)) fail(where + ": aspectRatio " + number(p.aspectRatio) + " must be more than 0");
+      }
+      if (p.zfar != 0) {  // tinygltf's 0: not given, an infinite projection
+        out.zfar = finite("zfar", p.zfar);
+        if (!(*out.zfar > out.znear))
+          fail(where + ": zfar " + number(p.zfar) + " must be more than znear " + number(p.znear));
+      }
+    } else if (c.type == "orthographic") {
+      const tinygltf::OrthographicCamera& o = c.orthographic;
+      out.orthographic = true;
+      out.xmag = finite("xmag", o.xmag), out.ymag = finite("ymag", o.ymag);
+      out.znear = finite("znear", o.znear);
+      out.zfar = finite("zfar", o.zfar);
+      if (out.xmag == 0 || out.ymag == 0) fail(where + ": xmag and ymag must not be 0");
+      if (!(out.znear >= 0)) fail(where + ": znear " + number(o.znear) + " must be at least 0");
+      if (!(*out.zfar > out.znear))
+        fail(where + ": zfar " + number(o.zfar) + " must be more than znear " + number(o.znear));
+    } else {
+      fail(where + ": type " + in_quotes(c.type) + " is not perspective or orthographic");
+    }
+    const dvec3 eye(world * glm::dvec4(0, 0, 0, 1));
+    const dvec3 forward(world * glm::dvec4(0, 0, -1, 0)), up(world * glm::dvec4(0, 1, 0, 0));
+    const double fl = glm::length(forward), ul = glm::length(up);
+    if (!(fl > 0 && ul > 0 && std::isfinite(fl) && std::isfinite(ul)) || !std::isfinite(glm::dot(eye, eye)))
+      fail(where + ": node " + num(node) + "'s transform leaves it no direction to look in");
+    out.eye = vec3(eye), out.forward = vec3(forward / fl), out.up = vec3(up / ul);
+    out_.cameras.push_back(std::move(out));
   }
 
   void add_mesh(int mesh_index, int node, const dmat4& world) {
@@ -629,12 +757,29 @@ class Loader {
     if (tangent_id >= 0)
       tangents = same_count(view(tangent_id, "the TANGENT of " + where, {TINYGLTF_TYPE_VEC4}), "TANGENT");
     if (uv_id >= 0) uvs = same_count(view(uv_id, "the TEXCOORD_0 of " + where, {TINYGLTF_TYPE_VEC2}), "TEXCOORD_0");
+    std::optional<View> colors;
+    if (const int color_id = attribute("COLOR_0"); color_id >= 0) {
+      const std::string what = "the COLOR_0 of " + where;
+      colors = same_count(view(color_id, what, {TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4}), "COLOR_0");
+      // glTF ("Meshes"): float, or normalized unsigned byte or short.
+      const int c = colors->component_type;
+      if (!(c == TINYGLTF_COMPONENT_TYPE_FLOAT ||
+            (colors->normalized &&
+             (c == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE || c == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT))))
+        fail(what + " (accessor " + num(color_id) + ") has component type " + num(c) +
+             (colors->normalized ? " normalized" : "") +
+             "; glTF allows float (5126) or normalized unsigned byte (5121) or short (5123)");
+    }
+    for (const auto& [name, id] : prim.attributes)
+      if (name.rfind("COLOR_", 0) == 0 && name != "COLOR_0")
+        warn(where + " has " + name + "; Glass reads only COLOR_0");
 
     GltfMesh part;
     part.material = prim.material;
     part.has_normals = normals.has_value();
     part.has_uvs = uvs.has_value();
     part.has_tangents = tangents.has_value() && normals.has_value();
+    part.has_colors = colors.has_value();
     if (tangents && !normals) warn(where + " has TANGENT but no NORMAL; glTF says to ignore the tangents");
 
     std::vector<MeshVertex> vertices(n, MeshVertex{vec3(0), vec3(0), vec2(0), vec4(0)});
@@ -652,6 +797,17 @@ class Loader {
           fail(where + ": TEXCOORD_0 " + num(i) + " is not finite (" + std::to_string(u) + ", " + std::to_string(w) +
                ")");
         v.uv = vec2(float(u), float(1.0 - w));  // v_glass = 1 − v_gltf
+      }
+      if (colors) {  // linear RGB(A), as glTF defines COLOR_0; alpha 1 for VEC3
+        vec4 c(1.0f);
+        for (int k = 0; k < colors->components; ++k) {
+          const double x = colors->get(i, k);
+          if (!std::isfinite(x) || x < 0)
+            fail(where + ": COLOR_0 " + num(i) + " has component " + num(k) + " " + number(x) +
+                 " (a colour is finite and at least 0)");
+          c[k] = float(x);
+        }
+        v.color = c;
       }
       if (normals) {
         const dvec3 nn(normals->get(i, 0), normals->get(i, 1), normals->get(i, 2));
@@ -770,6 +926,7 @@ GltfModel load_gltf(const std::filesystem::path& path, const GltfOptions& option
     in.read(magic, 4);
     binary = in.gcount() == 4 && std::memcmp(magic, "glTF", 4) == 0;
   }
+  check_required(extensions_required(path, binary), path);
   tinygltf::TinyGLTF reader;
   reader.SetImageLoader(&keep_encoded_bytes, nullptr);
   tinygltf::Model model;

@@ -17,8 +17,9 @@
 //     when det M < 0 (e.g. M = diag(−1, 1, 1), T = x, N = z, B = y: cross(z, −x) = −y), so
 //     tangent.w is negated. GltfMesh::mirrored says it happened. A node whose W is singular
 //     (a zero scale, often an animation's "hidden") is skipped with a warning.
-//   - Skins, morph targets, animations, cameras and lights are ignored (a warning for skins
-//     and morph targets, which would change the shape).
+//   - Cameras: each node with a camera gives a GltfCamera (below), in walk order.
+//   - Skins, morph targets, animations and lights are ignored (a warning for skins and morph
+//     targets, which would change the shape).
 //
 // Primitives. Modes TRIANGLES, TRIANGLE_STRIP and TRIANGLE_FAN (converted to triangles by
 // the spec's formulas, "Meshes", strips alternating so every triangle keeps the winding);
@@ -26,7 +27,9 @@
 // Attributes read: POSITION, NORMAL, TANGENT, TEXCOORD_0, of any component type the
 // accessor reader knows (float; normalised or plain (u)int8/(u)int16, decoded by the spec's
 // normalised-integer equations, as KHR_mesh_quantization allows), so normalised u8/u16 uvs
-// work. Other TEXCOORD_n and COLOR_0 are ignored. An accessor without a bufferView reads as
+// work; and COLOR_0 (VEC3 or VEC4 of float or normalised u8/u16, as glTF allows; another type is
+// an error) into MeshVertex::color, linear, alpha 1 for VEC3, each component finite and ≥ 0
+// (values above 1 are kept). Other TEXCOORD_n are ignored; COLOR_1 and on warn. An accessor without a bufferView reads as
 // zeros (as the spec says); sparse accessors are refused.
 //   - UV: glTF's (0, 0) is the top-left of the image, Glass's v = 0 the bottom (texture.hpp),
 //     so v_glass = 1 − v_gltf; u is kept. A texel keeps its place in the picture.
@@ -80,7 +83,10 @@
 // Errors (glass::Error, each starting with the file's name, then what and where, as
 // `primitive 0 of mesh 'm'` or `accessor 3`): a missing file; what tinygltf cannot parse
 // (its message); an extensionsRequired entry Glass does not support (named, with a word on
-// the Draco, meshopt and Basis Universal compressions); a Draco-compressed primitive without
+// the Draco, meshopt and Basis Universal compressions; read from the JSON before tinygltf parses
+// the file, whose own error on a Draco file names no extension); a COLOR_0 of a type glTF does
+// not allow, or NaN, infinite or negative; a KHR_materials_emissive_strength that is not a
+// finite number ≥ 0; a camera out of glTF's ranges (GltfCamera); a Draco-compressed primitive without
 // an uncompressed fallback; an accessor, buffer view or index out of its bounds or of the
 // wrong type; sparse accessors; NaN or infinite positions or TEXCOORD_0s; a missing or
 // unreadable texture (naming the texture's file or source and the glTF file); a node graph
@@ -116,6 +122,7 @@ enum class GltfTangents {
 
 struct GltfOptions {
   GltfTangents tangents = GltfTangents::if_normal_mapped;
+  bool textures = true;  // false: no image is read (the materials' textures stay empty), for the bounds or cameras only
 };
 
 struct GltfMaterial {
@@ -130,6 +137,8 @@ struct GltfMaterial {
   std::optional<Texture> occlusion_texture;           // data: R
   float occlusion_strength = 1.0f;
   vec3 emissive_factor{0.0f};
+  float emissive_strength = 1.0f;  // KHR_materials_emissive_strength: multiplies emissive_factor (finite, ≥ 0)
+  bool unlit = false;              // KHR_materials_unlit: the base colour (factor × texture × COLOR_0), unlit
   std::optional<Texture> emissive_texture;  // linear (decoded from sRGB)
   std::string alpha_mode = "OPAQUE";        // OPAQUE, MASK or BLEND
   float alpha_cutoff = 0.5f;
@@ -165,11 +174,31 @@ struct GltfMesh {
   bool has_normals = false;         // NORMAL was read (otherwise flat normals were computed)
   bool has_uvs = false;             // TEXCOORD_0 was read (otherwise uvs are 0)
   bool has_tangents = false;        // TANGENT was read and used
+  bool has_colors = false;          // COLOR_0 was read (otherwise every vertex's colour is white)
   bool tangents_generated = false;  // generate_tangents(…, mikktspace) filled them
   bool mirrored = false;            // det of the node's world matrix < 0: winding and w flipped
 };
 
+// A camera the scene places (glTF "Cameras"): it looks down its node's −Z with +Y up, in world
+// space here. Its numbers are checked as glTF defines them: a perspective camera's yfov (radians)
+// and znear finite and > 0, aspectRatio (if given) finite and > 0, zfar (if given) finite and
+// > znear; an orthographic one's xmag and ymag finite and not 0, znear finite and ≥ 0, zfar finite
+// and > znear. A type that is neither is an error; each names the file and the camera.
+struct GltfCamera {
+  std::string name;                   // the camera's ("" if none)
+  int index = -1;                     // into the file's cameras
+  int node = -1;                      // the node that places it
+  bool orthographic = false;
+  float yfov = 0;                     // perspective: the vertical field of view, radians
+  std::optional<float> aspect_ratio;  // perspective: width / height, if the file says
+  float xmag = 0, ymag = 0;           // orthographic: half the view's width and height
+  float znear = 0;
+  std::optional<float> zfar;          // perspective without one: an infinite far plane
+  vec3 eye{0}, forward{0, 0, -1}, up{0, 1, 0};  // world space, forward and up unit length
+};
+
 struct GltfModel {
+  std::vector<GltfCamera> cameras;      // in the order the scene's walk meets their nodes (as meshes)
   std::vector<GltfMesh> meshes;         // never empty
   std::vector<GltfMaterial> materials;  // in file order
   std::vector<std::string> warnings;    // tinygltf's and the loader's, each naming the file

@@ -111,7 +111,7 @@ MaterialDesc material_from_gltf(GltfMaterial&& g, int index, const std::filesyst
   m.material.diffuse = vec3(g.base_color_factor);
   m.opacity = g.base_color_factor.a;
   m.metallic = g.metallic_factor, m.roughness = g.roughness_factor;
-  m.emissive = g.emissive_factor;
+  m.emissive = g.emissive_factor * g.emissive_strength;  // KHR_materials_emissive_strength
   m.normal_scale = g.normal_scale;
   m.occlusion_strength = g.occlusion_strength;
   m.alpha_cutoff = g.alpha_cutoff;
@@ -128,6 +128,13 @@ MaterialDesc material_from_gltf(GltfMaterial&& g, int index, const std::filesyst
                               who + ", metallicRoughnessTexture");
   m.occlusion = slot(g.occlusion_texture, g.occlusion_sampler, g.occlusion_transform, who + ", occlusionTexture");
   m.emissive_map = slot(g.emissive_texture, g.emissive_sampler, g.emissive_transform, who + ", emissiveTexture");
+  if (g.unlit) {  // KHR_materials_unlit: Glass's unlit model, the base colour and its texture only
+    m.shading = ShadingModel::unlit;
+    if (m.alpha_mode == AlphaMode::mask)
+      warnings.push_back(who + " is KHR_materials_unlit with alphaMode MASK: drawn without the mask (Glass's unlit "
+                               "model draws every fragment)");
+    drop_unusable(m);
+  }
   return m;
 }
 
@@ -162,8 +169,7 @@ MaterialDesc material_from_obj(const ObjMaterial& o, const std::filesystem::path
 
 std::vector<FileMesh> load_mesh_file(const std::filesystem::path& path, bool with_materials,
                                      std::vector<std::string>& warnings) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  const std::string ext = lowercase_extension(path);
   std::vector<FileMesh> out;
   const auto add_warnings = [&](std::vector<std::string>& w) {
     for (std::string& line : w)
@@ -207,29 +213,100 @@ std::vector<FileMesh> load_mesh_file(const std::filesystem::path& path, bool wit
   return out;
 }
 
-Scene model_scene(const std::filesystem::path& path) {
-  std::vector<std::string> warnings;
-  const std::vector<FileMesh> meshes = load_mesh_file(path, false, warnings);
+namespace {
+
+// The bounding sphere model_scene frames: the centre of the bounds, the radius the farthest vertex's distance.
+struct Bounds {
+  vec3 centre{0};
+  float radius = 0;
+};
+
+template <class Meshes, class MeshOf>
+Bounds bounds_of(const Meshes& meshes, MeshOf&& mesh_of) {
   vec3 lo(std::numeric_limits<float>::infinity()), hi(-std::numeric_limits<float>::infinity());
-  for (const FileMesh& f : meshes)
-    for (const MeshVertex& v : f.mesh->vertices) lo = glm::min(lo, v.position), hi = glm::max(hi, v.position);
-  const vec3 centre = (lo + hi) * 0.5f;
-  const float radius = std::max(glm::length(hi - lo) * 0.5f, 1e-6f);
+  for (const auto& m : meshes)
+    for (const MeshVertex& v : mesh_of(m).vertices) lo = glm::min(lo, v.position), hi = glm::max(hi, v.position);
+  Bounds b;
+  b.centre = (lo + hi) * 0.5f;
+  for (const auto& m : meshes)
+    for (const MeshVertex& v : mesh_of(m).vertices) b.radius = std::max(b.radius, glm::length(v.position - b.centre));
+  b.radius = std::max(b.radius, 1e-6f);
+  return b;
+}
+
+std::string camera_list(const std::vector<GltfCamera>& cameras) {
+  std::string s;
+  for (std::size_t i = 0; i < cameras.size(); ++i) {
+    if (i) s.append(", ");
+    s.append(std::to_string(i));
+    if (!cameras[i].name.empty()) s.append(" ").append(in_quotes(cameras[i].name));
+  }
+  return s;
+}
+
+}  // namespace
+
+Scene model_scene(const std::filesystem::path& path, const ModelSceneOptions& options) {
+  const std::string ext = lowercase_extension(path);
+  // The bounds, and a glTF file's cameras: its geometry only, no texture decoded (render() reads the file again).
+  Bounds bounds;
+  std::vector<GltfCamera> cameras;
+  if (ext == ".gltf" || ext == ".glb") {
+    GltfModel model = load_gltf(path, {.tangents = GltfTangents::never, .textures = false});
+    bounds = bounds_of(model.meshes, [](const GltfMesh& m) -> const Mesh& { return m.mesh; });
+    cameras = std::move(model.cameras);
+  } else {
+    std::vector<std::string> warnings;
+    const std::vector<FileMesh> meshes = load_mesh_file(path, false, warnings);
+    bounds = bounds_of(meshes, [](const FileMesh& f) -> const Mesh& { return *f.mesh; });
+  }
+  if (options.camera && (*options.camera < 0 || std::size_t(*options.camera) >= cameras.size()))
+    throw Error(path.string() + ": camera " + std::to_string(*options.camera) + " does not exist: the scene places " +
+                std::to_string(cameras.size()) + " camera" + (cameras.size() == 1 ? "" : "s") +
+                (cameras.empty() ? "" : " (" + camera_list(cameras) + ")"));
   Scene s;
   s.source_name = path.string();
-  const float fov = 45.0f;
-  const float distance = radius / std::sin(glm::radians(fov) * 0.5f) * 1.05f;
-  const vec3 toward_eye = glm::normalize(vec3(0.35f, 0.3f, 1.0f));
-  s.camera.eye = centre + toward_eye * distance;
-  s.camera.target = centre;
-  s.camera.fov_y_degrees = fov;
-  s.camera.near = std::max(distance - radius * 1.5f, distance * 1e-3f);
-  s.camera.far = distance + radius * 1.5f;
+  s.settings.width = 800, s.settings.height = 600, s.settings.samples = 4;
+  s.settings.background = vec4(0.05f, 0.05f, 0.05f, 1.0f);
+  const vec3 centre = bounds.centre;
+  const float radius = bounds.radius;
+  if (!cameras.empty()) {  // the file's own: the first the scene places, or the one asked for
+    const GltfCamera& c = cameras[std::size_t(options.camera.value_or(0))];
+    s.camera.eye = c.eye;
+    // A step down −Z long enough not to round away at the eye's distance from the origin.
+    s.camera.target = c.eye + c.forward * std::max(1.0f, glm::length(c.eye));
+    s.camera.up = c.up;
+    s.camera.near = c.znear;
+    const float aspect = c.orthographic ? std::abs(c.xmag / c.ymag) : c.aspect_ratio.value_or(800.0f / 600.0f);
+    // No zfar (an infinite projection): far enough for the whole bounding sphere.
+    s.camera.far = c.zfar.value_or(std::max((glm::length(centre - c.eye) + radius) * 1.01f, c.znear * 2));
+    if (c.orthographic) {
+      s.camera.orthographic = true;
+      s.camera.ortho_height = 2 * std::abs(c.ymag);
+    } else {
+      s.camera.fov_y_degrees = glm::degrees(c.yfov);
+    }
+    s.settings.width = int(std::clamp(std::lround(600.0f * aspect), 1L, 8192L));
+  } else {
+    // The bounding sphere fitted to the narrower field of view (the vertical one at 800x600): it
+    // touches the frame's top and bottom, from the front, a little to the right and above.
+    const float fov = 45.0f;
+    const float half_y = glm::radians(fov) * 0.5f;
+    const float half_x = std::atan(std::tan(half_y) * float(s.settings.width) / float(s.settings.height));
+    const float distance = radius / std::sin(std::min(half_y, half_x));
+    const vec3 toward_eye = glm::normalize(vec3(0.35f, 0.3f, 1.0f));
+    s.camera.eye = centre + toward_eye * distance;
+    s.camera.target = centre;
+    s.camera.fov_y_degrees = fov;
+    s.camera.near = std::max(distance - radius * 1.5f, distance * 1e-3f);
+    s.camera.far = distance + radius * 1.5f;
+  }
   // From over the camera's left shoulder: up and to the left of the eye, towards the centre.
-  const vec3 right = glm::normalize(glm::cross(-toward_eye, vec3(0, 1, 0)));
-  const vec3 light_at = s.camera.eye + (vec3(0, 1, 0) - right * 0.6f) * distance;
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  const vec3 forward = glm::normalize(s.camera.target - s.camera.eye);
+  const vec3 up = glm::normalize(s.camera.up);
+  const vec3 right = glm::normalize(glm::cross(forward, up));
+  const float distance = std::max(glm::length(centre - s.camera.eye), radius);
+  const vec3 light_at = s.camera.eye + (up - right * 0.6f) * distance;
   const float irradiance = ext == ".obj" ? 1.0f : 3.14159265f;
   s.lights.ambient = vec3(0.1f);
   s.lights.directionals.push_back({.direction = glm::normalize(centre - light_at), .color = vec3(irradiance)});
@@ -239,8 +316,6 @@ Scene model_scene(const std::filesystem::path& path) {
                                   .material = {},
                                   .file_materials = true,
                                   .material_overrides = {}});
-  s.settings.width = 800, s.settings.height = 600, s.settings.samples = 4;
-  s.settings.background = vec4(0.05f, 0.05f, 0.05f, 1.0f);
   return s;
 }
 

@@ -8,7 +8,12 @@
 //   metallicFactor, roughnessFactor, metallicRoughnessTexture   metallic, roughness, metallic_roughness
 //   normalTexture, its scale   normal_map, normal_scale (tangents: the file's, else MikkTSpace, as glTF says)
 //   occlusionTexture, strength occlusion, occlusion_strength (the ambient term only)
-//   emissiveFactor, emissiveTexture   emissive, emissive_map (sRGB)
+//   emissiveFactor, emissiveTexture   emissive, emissive_map (sRGB); KHR_materials_emissive_strength
+//                              multiplies emissive
+//   KHR_materials_unlit        shading unlit: the base colour factor × its texture (× COLOR_0); the
+//                              pbr textures dropped; a MASK is drawn without its mask, with a warning
+//   a primitive's COLOR_0      the mesh's MeshVertex::color, multiplying the base colour (pbr: its alpha
+//                              too) in the vertex_color variants of pbr, unlit and phong (render.hpp)
 //   alphaMode, alphaCutoff     alpha_mode, alpha_cutoff; BLEND is drawn opaque, with a warning
 //   doubleSided                cull none (back faces lit with the normal reversed), else cull back
 //   no material                glTF's default: white, metallic 1, roughness 1, single-sided

@@ -1,5 +1,6 @@
 #include "render.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cmath>
@@ -28,6 +29,7 @@ std::string variant_name(const Features& f) {
   if (f.point_lights) name += "+point";
   if (f.directional_lights) name += "+directional";
   if (f.normal_map) name += "+normal_map";
+  if (f.vertex_color) name += "+vertex_color";
   return name;
 }
 
@@ -55,6 +57,14 @@ bool has_tangents(const Mesh& mesh) {
   return mesh.vertices.empty();
 }
 
+// A colour that is not white (MeshVertex::color): a white one multiplies the base colour by 1,
+// exactly, so a mesh without COLOR_0 draws the same bits either way and pays for no varying.
+bool has_vertex_colors(const Mesh& mesh) {
+  for (const MeshVertex& v : mesh.vertices)
+    if (v.color != vec4(1.0f)) return true;
+  return false;
+}
+
 // The meshes of object `index`, each with its material from the file when the object asks for it.
 std::vector<FileMesh> load_meshes(const Scene& scene, std::size_t index, std::vector<std::string>& warnings) {
   const SceneObject& object = scene.objects[index];
@@ -77,8 +87,7 @@ std::vector<FileMesh> load_meshes(const Scene& scene, std::size_t index, std::ve
           add(make_torus(source.major, source.minor, source.segments, source.sides));
         } else if constexpr (std::is_same_v<T, MeshFile>) {
           const std::filesystem::path path = resolve(scene, source.path);
-          const std::string ext = path.extension().string();
-          if (ext != ".obj" && ext != ".OBJ" && ext != ".gltf" && ext != ".glb")
+          if (!is_mesh_file(path))
             throw Error(where(scene, index) + ": mesh file " + detail::in_quotes(path.string()) +
                         " is neither .obj nor .gltf/.glb");
           meshes = load_mesh_file(path, object.file_materials, warnings);
@@ -292,6 +301,11 @@ std::unique_ptr<RenderJob> begin_render(const Scene& scene, const RenderOptions&
       o.index = i;
       o.owned = std::move(part.owned);
       o.meshes = std::move(a.meshes);
+      o.vertex_colors = std::any_of(o.meshes.begin(), o.meshes.end(), [](const auto& mesh) { return has_vertex_colors(*mesh); });
+      if (o.vertex_colors && !has_vertex_color_variants(m.shading))
+        job->warnings.push_back(where(scene, i) + (part.owned ? " (" + object.name + ")" : std::string()) +
+                                ": its vertex colours (COLOR_0) are not drawn under shading " +
+                                shading_model_name(m.shading) + " (unlit, phong and pbr draw them)");
       if (a.base_color) o.base_color = Sampler2D{a.base_color.get(), m.base_color->sampler};
       if (a.normal_map) o.normal_map = Sampler2D{a.normal_map.get(), a.normal_sampler};
       if (a.metallic_roughness) o.metallic_roughness = Sampler2D{a.metallic_roughness.get(), m.metallic_roughness->sampler};
@@ -428,7 +442,8 @@ RenderResult finish_render(RenderJob& job) {
   r.stats = job.stats;
   r.trace = std::move(job.trace);
   r.variants = std::move(job.variants);
-  r.warnings = std::move(job.warnings);
+  for (std::string& w : job.warnings)  // each once, however many objects or passes met it
+    if (std::find(r.warnings.begin(), r.warnings.end(), w) == r.warnings.end()) r.warnings.push_back(std::move(w));
   for (const PreparedObject& o : job.objects) r.drawn.push_back(o.object->name);
   r.counters = counters() - job.counters_at_start;
   r.seconds = now_seconds() - job.start_seconds;
@@ -439,9 +454,10 @@ RenderResult finish_render(RenderJob& job) {
 
 namespace {
 
-Features features_of(const Scene& scene, const MaterialDesc& m) {
+Features features_of(const Scene& scene, const MaterialDesc& m, bool vertex_colors) {
   Features f;
   f.model = m.shading;
+  f.vertex_color = vertex_colors && detail::has_vertex_color_variants(m.shading);
   f.textured = m.base_color.has_value();
   if (m.shading == ShadingModel::pbr) {
     f.textured = m.base_color || m.metallic_roughness || m.occlusion || m.emissive_map;
@@ -459,7 +475,7 @@ Features features_of(const Scene& scene, const MaterialDesc& m) {
 void draw_scene_materials(detail::RenderJob& job) {
   for (std::size_t i = 0; i < job.objects.size(); ++i) {
     const detail::PreparedObject& o = job.objects[i];
-    const Features features = features_of(*job.scene, o.object->material);
+    const Features features = features_of(*job.scene, o.object->material, o.vertex_colors);
     job.variants.push_back(variant_name(features));
     for (std::size_t m = 0; m < o.meshes.size(); ++m) {
       switch (features.model) {  // one translation unit per model (render_variants_*.cpp): they compile in parallel

@@ -115,6 +115,7 @@ struct PreparedObject {
   std::shared_ptr<const SceneObject> owned{};
   std::vector<std::shared_ptr<const Mesh>> meshes{};  // a file may hold several
   std::optional<Sampler2D> base_color{}, normal_map{}, metallic_roughness{}, occlusion{}, emissive{};
+  bool vertex_colors = false;  // a mesh has a colour that is not white (MeshVertex::color)
 };
 
 struct RenderJob {

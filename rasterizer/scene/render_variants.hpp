@@ -7,16 +7,20 @@
 // only where it changes the varyings or the per-fragment (or per-vertex) work; everything else is
 // a run-time loop or value, which costs nothing when a scene does not use it.
 //
-//   axis         compile-time for                        what it changes
-//   model        all (6)                                 the varyings, vertex() and fragment()
-//   textured     all                                     uv varyings, a texture_grad per fragment
-//   specular     flat, gouraud, phong, normal_mapped     the lobe per fragment (per vertex for flat and
-//                                                        gouraud, whose textured varyings split the light)
-//   normal_map   pbr                                     tangent varyings, the normal map read
-//   (lights)     none: a loop over each kind's vector    run time; an empty vector is an empty loop
+//   axis          compile-time for                        what it changes
+//   model         all (6)                                 the varyings, vertex() and fragment()
+//   textured      all                                     uv varyings, a texture_grad per fragment
+//   specular      flat, gouraud, phong, normal_mapped     the lobe per fragment (per vertex for flat and
+//                                                         gouraud, whose textured varyings split the light)
+//   normal_map    pbr                                     tangent varyings, the normal map read
+//   vertex_color  unlit, phong, pbr                       a colour varying (rgb; pbr rgba), one multiply
+//   (lights)      none: a loop over each kind's vector    run time; an empty vector is an empty loop
 //
-//   unlit 2 (textured) + flat, gouraud, phong, normal_mapped 4 each (textured × specular)
-//   + pbr 4 (textured × normal_map) = 22 variants: kVariantCount, counted by the test of this table.
+//   unlit 4 (textured × vertex_color) + flat, gouraud, normal_mapped 4 each (textured × specular)
+//   + phong 8 (textured × specular × vertex_color) + pbr 8 (textured × normal_map × vertex_color)
+//   = 32 variants: kVariantCount, counted by the test of this table. The vertex colours are drawn
+//   by the models a glTF file's materials (pbr, unlit) and an OBJ's or a Blinn-Phong override
+//   (phong) use; under flat, gouraud and normal_mapped render() warns that they are not drawn.
 #pragma once
 
 #include <cstddef>
@@ -44,6 +48,11 @@ void draw_variant<ShadingModel::normal_mapped>(RenderJob& job, std::size_t objec
 template <>
 void draw_variant<ShadingModel::pbr>(RenderJob& job, std::size_t object, std::size_t mesh, const Features& features);
 
+// The models with the vertex_color axis (the table above).
+constexpr bool has_vertex_color_variants(ShadingModel m) {
+  return m == ShadingModel::unlit || m == ShadingModel::phong || m == ShadingModel::pbr;
+}
+
 // next(std::true_type{}) or next(std::false_type{}): a runtime bool to a compile-time one.
 template <class Next>
 void branch(bool v, Next&& next) {
@@ -58,13 +67,17 @@ template <ShadingModel M, class Fn>
 void with_variant(const Features& f, Fn&& fn) {
   constexpr bool has_specular_axis = M != ShadingModel::unlit && M != ShadingModel::pbr;
   constexpr bool has_normal_map_axis = M == ShadingModel::pbr;
+  constexpr bool has_vertex_color_axis = has_vertex_color_variants(M);
   branch(f.textured, [&](auto textured) {
     branch(has_specular_axis && f.specular, [&](auto specular) {
       branch(has_normal_map_axis && f.normal_map, [&](auto mapped) {
-        constexpr Features F{M, decltype(textured)::value, decltype(specular)::value, false, false,
-                             decltype(mapped)::value};
-        if constexpr ((has_specular_axis || !F.specular) && (has_normal_map_axis || !F.normal_map))
-          fn(std::integral_constant<Features, F>{});
+        branch(has_vertex_color_axis && f.vertex_color, [&](auto colored) {
+          constexpr Features F{M, decltype(textured)::value, decltype(specular)::value, false, false,
+                               decltype(mapped)::value, decltype(colored)::value};
+          if constexpr ((has_specular_axis || !F.specular) && (has_normal_map_axis || !F.normal_map) &&
+                        (has_vertex_color_axis || !F.vertex_color))
+            fn(std::integral_constant<Features, F>{});
+        });
       });
     });
   });
@@ -74,13 +87,13 @@ void with_variant(const Features& f, Fn&& fn) {
 template <ShadingModel M>
 consteval int variants_of_model() {
   constexpr bool s = M != ShadingModel::unlit && M != ShadingModel::pbr, n = M == ShadingModel::pbr;
-  return 2 * (s ? 2 : 1) * (n ? 2 : 1);
+  return 2 * (s ? 2 : 1) * (n ? 2 : 1) * (has_vertex_color_variants(M) ? 2 : 1);
 }
 inline constexpr int kVariantCount = variants_of_model<ShadingModel::unlit>() + variants_of_model<ShadingModel::flat>() +
                                      variants_of_model<ShadingModel::gouraud>() + variants_of_model<ShadingModel::phong>() +
                                      variants_of_model<ShadingModel::normal_mapped>() +
                                      variants_of_model<ShadingModel::pbr>();
-static_assert(kVariantCount == 22, "the variant table above says 22: keep the two in agreement");
+static_assert(kVariantCount == 32, "the variant table above says 32: keep the two in agreement");
 
 template <ShadingModel M>
 void draw_variant_impl(RenderJob& job, std::size_t object, std::size_t mesh, const Features& features) {

@@ -40,6 +40,18 @@ struct ShapeTorus { float major = 1.0f, minor = 0.35f; int segments = 48, sides 
 // material, or with the file's own materials when the object says so (SceneObject::file_materials).
 struct MeshFile { std::filesystem::path path{}; };
 
+// A file name's extension in lower case (".glb" for DUCK.GLB): how Glass tells the kinds of file.
+inline std::string lowercase_extension(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  for (char& c : ext) c = char(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+  return ext;
+}
+// .obj, .gltf or .glb, in any case: a mesh file.
+inline bool is_mesh_file(const std::filesystem::path& path) {
+  const std::string ext = lowercase_extension(path);
+  return ext == ".obj" || ext == ".gltf" || ext == ".glb";
+}
+
 using MeshSource =
     std::variant<ShapeCube, ShapeQuad, ShapeSphere, ShapePlane, ShapeTorus, MeshFile, std::shared_ptr<const Mesh>>;
 

@@ -389,9 +389,7 @@ class Parser {
       require_object(j, path, {"file"});
       const std::string p = path_member(path, "file");
       const std::string file = read_file_name(j["file"], p);
-      std::string ext = std::filesystem::path(file).extension().string();
-      std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-      if (ext != ".obj" && ext != ".gltf" && ext != ".glb")
+      if (!is_mesh_file(file))
         fail(p, "a mesh file is .obj, .gltf or .glb, got " + detail::in_quotes(file));
       return MeshFile{file};
     }
@@ -663,8 +661,7 @@ class Parser {
       if (j.contains("view")) out.view = read_enum(j["view"], path_member(path, "view"), kViews);
     }
     // save_image's formats, checked now rather than after a long render.
-    std::string ext = out.path.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    const std::string ext = lowercase_extension(out.path);
     static constexpr std::string_view kFormats[] = {".png", ".jpg", ".jpeg", ".tga", ".bmp", ".exr", ".tif", ".tiff"};
     if (std::find(std::begin(kFormats), std::end(kFormats), ext) == std::end(kFormats))
       fail(file_path, "an image file is .png, .jpg, .jpeg, .tga, .bmp, .exr, .tif or .tiff, got " +
@@ -687,11 +684,12 @@ Scene parse_scene(const std::string& text, const std::string& name, const std::f
   return Parser(text, name).parse(base_dir);
 }
 
-Scene load_scene(const std::filesystem::path& path) {
+Scene load_scene(const std::filesystem::path& path, const ModelSceneOptions& options) {
   const std::string name = path.string();
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  if (ext == ".obj" || ext == ".gltf" || ext == ".glb") return model_scene(path);
+  if (is_mesh_file(path)) return model_scene(path, options);
+  if (options.camera)
+    throw Error(name + ": a camera number picks a glTF file's own camera; this is a scene file (its camera is its "
+                "\"camera\" key)");
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw Error(name + ": is a folder, not a scene file");
   const std::uintmax_t size = std::filesystem::file_size(path, ec);

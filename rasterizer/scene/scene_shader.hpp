@@ -11,6 +11,8 @@
 //   textured             the base-colour texture: uv varyings, one texture_grad per fragment
 //   specular             the specular lobe (a material with specular 0 or Specular::none has none)
 //   normal_map           pbr only: tangents interpolated, the normal read from the normal map
+//   vertex_color         unlit, phong and pbr: the mesh's colours (MeshVertex::color, glTF's COLOR_0)
+//                        interpolated and multiplied into the base colour (rgb; pbr's alpha too)
 //   point_lights,        what the scene has, reported in the variant's name; not compile-time
 //   directional_lights   (the light loops run over the scene's vectors)
 //
@@ -50,6 +52,7 @@ struct Features {
   bool point_lights = false;        // run time: the name only
   bool directional_lights = false;  // run time: the name only
   bool normal_map = false;  // pbr only (scene/pbr_scene_shader.hpp): the tangent frame and the normal map
+  bool vertex_color = false;  // unlit, phong, pbr: MeshVertex::color multiplies the base colour
   friend constexpr bool operator==(const Features&, const Features&) = default;
 };
 
@@ -112,9 +115,41 @@ struct MappedSurface {  // as WorldSpaceNormalMapShader's
   static constexpr const char* names[] = {"uv", "world_position", "normal", "tangent"};
 };
 
+// With vertex colours (Features::vertex_color): the same members and the colour last. Unlit and
+// Phong use its rgb (they have no alpha); pbr's own, in pbr_scene_shader.hpp, take rgba.
+template <class F>
+struct VertexColor {
+  Vec3<F> vertex_color;
+  static constexpr const char* names[] = {"vertex_color"};
+};
+template <class F>
+struct UvVertexColor {
+  Vec2<F> uv;
+  Vec3<F> vertex_color;
+  static constexpr const char* names[] = {"uv", "vertex_color"};
+};
+template <class F>
+struct SurfaceVertexColor {
+  Vec3<F> world_position;
+  Vec3<F> normal;
+  Vec3<F> vertex_color;
+  static constexpr const char* names[] = {"world_position", "normal", "vertex_color"};
+};
+template <class F>
+struct TexturedSurfaceVertexColor {
+  Vec3<F> world_position;
+  Vec3<F> normal;
+  Vec2<F> uv;
+  Vec3<F> vertex_color;
+  static constexpr const char* names[] = {"world_position", "normal", "uv", "vertex_color"};
+};
+
 template <Features Has, class F>
 constexpr auto pick() {
-  if constexpr (Has.model == ShadingModel::unlit) {
+  if constexpr (Has.model == ShadingModel::unlit && Has.vertex_color) {
+    if constexpr (Has.textured) return UvVertexColor<F>{};
+    else return VertexColor<F>{};
+  } else if constexpr (Has.model == ShadingModel::unlit) {
     if constexpr (Has.textured) return Uv<F>{};
     else return None<F>{};
   } else if constexpr (Has.model == ShadingModel::gouraud || Has.model == ShadingModel::flat) {
@@ -123,6 +158,9 @@ constexpr auto pick() {
     else return DiffuseLight<F>{};
   } else if constexpr (Has.model == ShadingModel::normal_mapped) {
     return MappedSurface<F>{};
+  } else if constexpr (Has.vertex_color) {
+    if constexpr (Has.textured) return TexturedSurfaceVertexColor<F>{};
+    else return SurfaceVertexColor<F>{};
   } else {
     if constexpr (Has.textured) return TexturedSurface<F>{};
     else return Surface<F>{};
@@ -199,7 +237,10 @@ struct SceneShader {
   VertexOut<Varyings> vertex(const MeshVertex& in) const {
     const vec4 world = model * vec4(in.position, 1.0f);
     const vec4 clip = view_projection * world;
-    if constexpr (Has.model == ShadingModel::unlit) {
+    if constexpr (Has.model == ShadingModel::unlit && Has.vertex_color) {
+      if constexpr (Has.textured) return {clip, {in.uv, vec3(in.color)}};
+      else return {clip, {vec3(in.color)}};
+    } else if constexpr (Has.model == ShadingModel::unlit) {
       if constexpr (Has.textured) return {clip, {in.uv}};
       else return {clip, {}};
     } else if constexpr (Has.model == ShadingModel::gouraud || flat) {
@@ -215,9 +256,24 @@ struct SceneShader {
     } else if constexpr (Has.model == ShadingModel::normal_mapped) {
       const vec3 t = safe_normalize(mat3(model) * vec3(in.tangent), vec3(0));
       return {clip, {in.uv, vec3(world), normals * in.normal, vec4(t, in.tangent.w * mirror)}};
+    } else if constexpr (Has.vertex_color) {
+      if constexpr (Has.textured) return {clip, {vec3(world), normals * in.normal, in.uv, vec3(in.color)}};
+      else return {clip, {vec3(world), normals * in.normal, vec3(in.color)}};
     } else {
       if constexpr (Has.textured) return {clip, {vec3(world), normals * in.normal, in.uv}};
       else return {clip, {vec3(world), normals * in.normal}};
+    }
+  }
+
+  // The base colour times the interpolated vertex colour, in variants that have one (glTF:
+  // base colour = factor × texture × COLOR_0).
+  template <class V, class In>
+  static V with_vertex_color(V base, const In& in) {
+    if constexpr (Has.vertex_color) {
+      trace("vertex_color", in.vertex_color);
+      return base * in.vertex_color;
+    } else {
+      return base;
     }
   }
 
@@ -254,9 +310,9 @@ struct SceneShader {
       if constexpr (Has.textured) {
         const Vec4<F> texel = texture_grad(base_color, in.uv, f.dFdx().uv, f.dFdy().uv, active);
         trace("base_color", texel);
-        return {Vec4<F>(material.diffuse * xyz(texel), F(1.0f))};
+        return {Vec4<F>(with_vertex_color(material.diffuse * xyz(texel), in), F(1.0f))};
       } else {
-        return {Vec4<F>(V(material.diffuse), F(1.0f))};
+        return {Vec4<F>(with_vertex_color(V(material.diffuse), in), F(1.0f))};
       }
     } else if constexpr (Has.model == ShadingModel::gouraud || flat) {
       // Flat: the light of the provoking vertex (GLSL `flat`), lit once in the vertex stage; the
@@ -314,6 +370,7 @@ struct SceneShader {
         trace("base_color", texel);
         diffuse = material.diffuse * xyz(texel);
       }
+      diffuse = with_vertex_color(diffuse, in);
       return {Vec4<F>(light(diffuse, in.world_position, n, active), F(1.0f))};
     }
   }

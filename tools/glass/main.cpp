@@ -202,7 +202,7 @@ CLI::Validator image_path_check() {
 struct RenderArgs {
   std::string scene;  // empty: the showcase
   std::string output, size, samples, threads, view, trace_pixel, trace_json, eye, target, light, shading, filter, rasterizer,
-      color_format;
+      color_format, camera;
   bool stats = false, quiet = false;
 };
 
@@ -236,7 +236,12 @@ void print_stats(const glass::RenderResult& r, int samples, const fs::path& imag
 }
 
 int run_render(const RenderArgs& args) {
-  glass::Scene scene = args.scene.empty() ? glass::showcase_scene() : glass::load_scene(args.scene);
+  glass::ModelSceneOptions model;
+  if (!args.camera.empty()) {
+    if (args.scene.empty()) throw CLI::ValidationError("--camera", "picks a glTF file's camera: name the file");
+    model.camera = *parse_int(args.camera);
+  }
+  glass::Scene scene = args.scene.empty() ? glass::showcase_scene() : glass::load_scene(args.scene, model);
   if (!args.eye.empty()) scene.camera.eye = *parse_triple(args.eye);
   if (!args.target.empty()) scene.camera.target = *parse_triple(args.target);
   if (!args.light.empty()) move_first_light(scene, *parse_triple(args.light));
@@ -391,6 +396,10 @@ int main(int argc, char** argv) {
   render->add_option("--target", args.target, "The point the camera looks at, overriding the scene's")
       ->type_name("X,Y,Z")
       ->check(triple_check());
+  render->add_option("--camera", args.camera,
+                     "A glTF file's camera N (0: the first its scene places, the default when it has one)")
+      ->type_name("N")
+      ->check(int_check(0, 1 << 20));
   render->add_option("--light", args.light, "The first point light's position, overriding the scene's")
       ->type_name("X,Y,Z")
       ->check(triple_check());
@@ -421,6 +430,9 @@ int main(int argc, char** argv) {
   view->add_option("--color-format", view_args.color_format, "The target's colour: rgba32f or srgb8_alpha8 (key c)")
       ->type_name("NAME")
       ->check(color_format_check());
+  view->add_option("--camera", view_args.camera, "A glTF file's camera N (as glass render --camera)")
+      ->type_name("N")
+      ->check(int_check(0, 1 << 20));
   view->add_option("--script", view_args.script, "Drive the window from FILE (drag, click, wheel, key, screenshot, grab, trace, copy, quit)")
       ->type_name("FILE");
   // After the subcommands: CLI11 copies a parent's footer into subcommands added later.
@@ -447,6 +459,8 @@ int main(int argc, char** argv) {
         const glass::ivec2 size = *parse_pair(view_size, 'x');  // size_check accepted it
         view_args.width = size.x, view_args.height = size.y;
       }
+      if (view_args.camera >= 0 && view_args.scene.empty())
+        throw CLI::ValidationError("--camera", "picks a glTF file's camera: name the file");
       return run_view(view_args);
     }
     return run_render(args);  // `glass` alone: `glass render`, the showcase

@@ -45,6 +45,7 @@ struct ViewArgs {
   int width = 0, height = 0;  // 0: the scene's
   std::string script;
   std::string color_format;  // --color-format: rgba32f or srgb8_alpha8; empty: the scene's
+  int camera = -1;           // --camera: a glTF file's camera (ModelSceneOptions::camera); -1: the default
 };
 
 // Runs the window until quit; 0 on a normal quit. Throws glass::Error when there is no display,

@@ -47,6 +47,12 @@ void frame_tab(const ViewState& s) {
     ImGui::TextWrapped("The scene file has an error; the last good scene stays on screen:\n%s", s.error.c_str());
     ImGui::PopStyleColor();
   }
+  if (!s.warnings.empty()) {  // what loading let pass, as glass render prints it
+    ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(240, 200, 90, 255));
+    ImGui::Text("%zu warning%s (also on stderr):", s.warnings.size(), s.warnings.size() == 1 ? "" : "s");
+    for (const std::string& w : s.warnings) ImGui::TextWrapped("%s", w.c_str());
+    ImGui::PopStyleColor();
+  }
   ImGui::Separator();
   if (s.frame.samples > 0)
     ImGui::Text("this image: %d sample%s per pixel, %.1f ms (render %.1f)", s.frame.samples,

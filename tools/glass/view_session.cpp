@@ -174,7 +174,7 @@ FileStamp FileStamp::of(const fs::path& path) {
 
 ViewSession::ViewSession(const ViewArgs& args) : args_(args) {
   // Prepared once (prepare_scene): the frames draw it without reading a file or generating tangents again.
-  s_.loaded = glass::prepare_scene(args.scene.empty() ? glass::showcase_scene() : glass::load_scene(args.scene));
+  s_.loaded = load_and_warn(args.scene.empty() ? glass::showcase_scene() : glass::load_scene(args.scene, model_options()));
   s_.name = args.scene.empty() ? "the showcase" : args.scene;
   if (!args.script.empty()) script_ = read_script(args.script);
   s_.width = args.width > 0 ? args.width : s_.loaded.settings.width;
@@ -442,6 +442,24 @@ void ViewSession::show(int samples) {
   s_.frame = Frame{samples, r.seconds, seconds, r.stats, r.counters, r.variants};
 }
 
+glass::ModelSceneOptions ViewSession::model_options() const {
+  glass::ModelSceneOptions o;
+  if (args_.camera >= 0) o.camera = args_.camera;
+  return o;
+}
+
+glass::Scene ViewSession::load_and_warn(const glass::Scene& scene) {
+  std::vector<std::string> warnings;
+  glass::Scene prepared = glass::prepare_scene(scene, &warnings);
+  for (const std::string& w : warnings)
+    if (std::find(printed_warnings_.begin(), printed_warnings_.end(), w) == printed_warnings_.end()) {
+      std::fprintf(stderr, "glass view: warning: %s\n", w.c_str());
+      printed_warnings_.push_back(w);
+    }
+  s_.warnings = std::move(warnings);
+  return prepared;
+}
+
 // Looks at the scene file; after a save, loads it again. A file with an error keeps the last
 // good scene on screen and shows the error as glass render prints it (file:line:column).
 void ViewSession::reload_if_saved() {
@@ -450,7 +468,7 @@ void ViewSession::reload_if_saved() {
   if (now == stamp_ || !now.exists) return;
   stamp_ = now;
   try {
-    glass::Scene fresh = glass::prepare_scene(glass::load_scene(args_.scene));
+    glass::Scene fresh = load_and_warn(glass::load_scene(args_.scene, model_options()));
     const bool same = same_places(fresh, s_.loaded);
     before_reload_ = s_.loaded;
     s_.loaded = std::move(fresh);

@@ -12,6 +12,8 @@
 #include <optional>
 #include <vector>
 
+#include <scene/scene_file.hpp>
+
 #include "view.hpp"
 #include "view_overlay.hpp"
 #include "view_script.hpp"
@@ -79,6 +81,10 @@ class ViewSession {
   void guarded(Draw&& draw);
   void show(int samples);
   void reload_if_saved();
+  // The scene file prepared (prepare_scene), its warnings printed to stderr (each once a session,
+  // as glass render prints them) and kept for the overlay.
+  glass::Scene load_and_warn(const glass::Scene& scene);
+  glass::ModelSceneOptions model_options() const;  // --camera
 
   void screenshot(std::filesystem::path path);
   void select(glass::ivec2 p);
@@ -106,6 +112,7 @@ class ViewSession {
   std::optional<OverlayTab> show_tab_ = OverlayTab::keys;
   std::optional<glass::Scene> before_reload_;  // the last good scene while a reloaded one is tried
   FileStamp stamp_;
+  std::vector<std::string> printed_warnings_;  // said on stderr already
   Uint32 last_watch_ = 0;
 
   // The window's image: rendered with `samples`, encoded as a PNG's bytes are (encode_srgb8).

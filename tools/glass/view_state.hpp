@@ -95,6 +95,7 @@ struct ViewState {
   std::optional<Selection> selection{};
   bool selection_stale = false;  // something changed since the selection's trace was taken
   std::string error{};           // the last save of the scene file that failed, until one works
+  std::vector<std::string> warnings{};  // what loading the scene let pass (as glass render prints them), each once
 };
 
 }  // namespace glass_cli
