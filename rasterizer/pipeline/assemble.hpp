@@ -2,6 +2,7 @@
 // drawn, so a bad index list leaves the target untouched.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <span>
@@ -16,6 +17,12 @@ namespace glass {
 inline void check_indices(std::span<const std::uint32_t> indices, std::size_t vertex_count) {
   if (indices.size() % 3 != 0)
     throw Error("draw: " + std::to_string(indices.size()) + " indices is not a whole number of triangles");
+  // The largest index first, in a loop without a branch the compiler vectorises (the 6.5M-triangle
+  // sphere has 19.7M indices); the loop that names the first bad
+  // index runs only when there is one.
+  std::uint32_t largest = 0;
+  for (const std::uint32_t index : indices) largest = std::max(largest, index);
+  if (indices.empty() || largest < vertex_count) return;
   for (std::size_t i = 0; i < indices.size(); ++i)
     if (indices[i] >= vertex_count)
       throw Error("draw: index " + std::to_string(indices[i]) + " at position " + std::to_string(i) +
