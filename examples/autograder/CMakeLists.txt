@@ -3,7 +3,8 @@
 #
 #   cmake -S . -B build -DCMAKE_PREFIX_PATH=/where/glass/is/installed
 #   cmake --build build && ctest --test-dir build
-cmake_minimum_required(VERSION 3.25)
+# 3.22 is Ubuntu 22.04's CMake (Gradescope's image): nothing here is newer; up to 3.25 each policy is NEW.
+cmake_minimum_required(VERSION 3.22...3.25)
 project(glass_autograder LANGUAGES CXX)
 
 option(AUTOGRADER_WERROR "Treat warnings as errors" OFF)
