@@ -92,6 +92,18 @@ int fan_apex(const ClipPolygon<N>& polygon, const Rect& viewport, int subpixel_b
   return 0;
 }
 
+// Counts setup's result in `stats`, and says whether the triangle goes on to the rasterizer: kept
+// by setup, and its bounds hold a pixel centre (one between pixel centres is counted as
+// rasterized, but the rasterizer would find nothing in it).
+template <int N>
+bool count_setup(SetupResult setup, const Triangle<N>& t, DrawStats& stats) {
+  if (setup == SetupResult::culled) ++stats.triangles_culled;
+  if (setup == SetupResult::zero_area) ++stats.triangles_zero_area;
+  if (setup != SetupResult::ok) return false;
+  ++stats.triangles_rasterized;
+  return !t.bounds.empty();
+}
+
 // Primitive assembly, clipping and setup of input triangle i: calls emit(t, fan, clipped, winding)
 // for each triangle of the clipped polygon's fan that setup keeps and whose bounds hold a pixel
 // centre (winding: null, or the polygon's FanWinding, which the fan's pixels go through).
@@ -115,12 +127,7 @@ void set_up_primitive(const std::vector<VertexOut<V>>& shaded, std::span<const S
       t.q[std::size_t(k)] = v[k]->q;
     }
     bool swapped = false;
-    const SetupResult setup = setup_geometry(t, cull, swapped);
-    if (setup == SetupResult::culled) ++stats.triangles_culled;
-    if (setup == SetupResult::zero_area) ++stats.triangles_zero_area;
-    if (setup != SetupResult::ok) return;
-    ++stats.triangles_rasterized;
-    if (t.bounds.empty()) return;  // between pixel centres: the rasterizer would find none
+    if (!count_setup(setup_geometry(t, cull, swapped), t, stats)) return;
     const Floats<N> a = to_floats(shaded[i0].varyings);
     setup_varyings(t, a, to_floats(shaded[i1].varyings), to_floats(shaded[i2].varyings), a, swapped);
     emit(t, 0, false, nullptr);
@@ -149,11 +156,7 @@ void set_up_primitive(const std::vector<VertexOut<V>>& shaded, std::span<const S
     const SetupResult setup = setup_triangle(polygon.vertices[std::size_t(apex)], polygon.vertices[std::size_t((apex + k) % n)],
                                              polygon.vertices[std::size_t((apex + k + 1) % n)], corners[0].varyings, viewport,
                                              cull, t, subpixel_bits);
-    if (setup == SetupResult::culled) ++stats.triangles_culled;
-    if (setup == SetupResult::zero_area) ++stats.triangles_zero_area;
-    if (setup != SetupResult::ok) continue;
-    ++stats.triangles_rasterized;
-    if (t.bounds.empty()) continue;  // between pixel centres: the rasterizer would find none
+    if (!count_setup(setup, t, stats)) continue;
     emit(t, k - 1, clipped == ClipResult::clipped, winding ? &*winding : nullptr);
   }
 }
