@@ -4,11 +4,13 @@
 // whose every pixel must be finite.
 #include <cmath>
 #include <cstring>
+#include <optional>
 
 #include <error.hpp>
 #include <geometry/gltf.hpp>
 #include <scene/render.hpp>
 #include <scene/scene_file.hpp>
+#include <scene/settings.hpp>
 
 #include "fuzz_util.hpp"
 
@@ -40,14 +42,20 @@ int fuzz_gltf(const std::uint8_t* data, std::size_t size) {
     }
   }
 
-  // model_scene: the file's first camera (or the framing) must be a camera render() accepts.
+  // model_scene: the file's first camera (or the framing) must be a camera render() accepts;
+  // a file whose camera or bounds cannot give one is refused by model_scene itself, naming it.
+  std::optional<Scene> framed;
   try {
-    const Scene framed = model_scene(file);
-    const Camera& c = framed.camera;
-    check(finite(c.eye) && finite(c.target) && finite(c.up) && std::isfinite(c.near) && std::isfinite(c.far) &&
-              c.near < c.far && c.near >= 0 && std::isfinite(c.fov_y_degrees) && framed.settings.width >= 1,
-          "model_scene made a camera with a non-finite or inverted number");
+    framed = model_scene(file);
   } catch (const Error&) {
+  }
+  if (framed) {
+    try {
+      check_camera(framed->camera, "model_scene's camera");
+    } catch (const Error& e) {
+      check(false, cat("model_scene made a camera render() refuses: ", e.what()));
+    }
+    check(framed->settings.width >= 1 && framed->settings.height >= 1, "model_scene made an empty image");
   }
 
   Scene scene;

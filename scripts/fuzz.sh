@@ -7,6 +7,9 @@
 # discovers goes to build/fuzz/corpus/<target>/, so CI never grows the committed corpus.
 # Exits non-zero when any target finds a crash, saying where the input is and how to keep it.
 # FUZZ_RUNS=N also stops each target after N executions (scripts/fuzz_long.sh: 10^6 each).
+# FUZZ_SEED=N is libFuzzer's random seed: 1 unless given, so the suite's run mutates the same
+# inputs in the same order on every machine (how far it gets still depends on the CPU's speed);
+# FUZZ_SEED=0 lets libFuzzer pick one (it prints "Seed: N"; give that back to repeat the run).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
@@ -51,7 +54,7 @@ for t in "${targets[@]}"; do
   # Leaks count, except inside OpenImageIO (fuzz/lsan.supp says why).
   if ! UBSAN_OPTIONS=print_stacktrace=1 LSAN_OPTIONS="suppressions=$PWD/fuzz/lsan.supp:print_suppressions=0" \
       "build/asan/fuzz/${t}_fuzzer" "$work" "fuzz/corpus/$t" "fuzz/crashes/$t" "${dict[@]}" \
-      -max_total_time="$seconds" "${runs[@]}" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+      -seed="${FUZZ_SEED:-1}" -max_total_time="$seconds" "${runs[@]}" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
       -artifact_prefix="$artifacts/" 2>"build/fuzz/$t.log"; then
     failed+=("$t")
     grep -E "ERROR|what\(\)|GLASS_DCHECK|runtime error|SUMMARY|Test unit written" "build/fuzz/$t.log" | head -n 8 || true

@@ -3,7 +3,8 @@
 # FUZZ_LONG_SECONDS each, default 4 hours), then one line per target appended to the record in
 # fuzz/README.md ("Long runs"): the date, the commit, executions, the time it took, executions
 # per second, the coverage reached (libFuzzer's cov: edges and ft: features), the corpus size
-# and the outcome. CI keeps scripts/fuzz.sh's short run.
+# and the outcome. CI keeps scripts/fuzz.sh's short run (seed 1); this one lets libFuzzer pick a
+# seed (FUZZ_SEED=N repeats one) so each long run explores afresh.
 #   bash scripts/fuzz_long.sh [target...]      (default: obj gltf rasterizer)
 set -uo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -16,7 +17,7 @@ targets=("$@")
 commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
 for t in "${targets[@]}"; do
   start=$(date +%s)
-  if FUZZ_RUNS=$runs bash scripts/fuzz.sh "$seconds" "$t"; then outcome="no crash"; else outcome="CRASH (build/fuzz/crashes/$t/)"; fi
+  if FUZZ_SEED=${FUZZ_SEED:-0} FUZZ_RUNS=$runs bash scripts/fuzz.sh "$seconds" "$t"; then outcome="no crash"; else outcome="CRASH (build/fuzz/crashes/$t/)"; fi
   took=$(($(date +%s) - start))
   log=build/fuzz/$t.log
   executed=$(grep -E "^stat::number_of_executed_units" "$log" | tail -n 1 | awk '{print $2}')

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <fstream>
 #include <glass.hpp>
+#include <scene/settings.hpp>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -636,6 +637,37 @@ TEST(FileMaterials, AGltfFilesOwnCameraIsTheDefaultAndCameraNPicksAnother) {
   const std::string e = error_of([&] { load_scene(file, {.camera = 2}); });
   EXPECT_TRUE(contains(e, file.string() + ": camera 2 does not exist: the scene places 2 cameras (0 'front', 1 'plan')")) << e;
   EXPECT_TRUE(contains(error_of([&] { load_scene(textured_gltf("no_cameras"), {.camera = 0}); }), "the scene places 0 cameras"));
+}
+
+TEST(FileMaterials, AFileCameraOrModelBeyondWhatACameraMayHaveIsRefusedNamingIt) {
+  // Within glTF's ranges, yet no camera Glass can draw with: a node 1e30 out (its eye beyond
+  // kMaxCoordinate; 1e100 is not even a float), and a matrix whose Y column lies along −Z (up
+  // along the view). Before, model_scene handed such cameras on (found by fuzz/gltf).
+  Asset a;
+  a.prims = {gltf_quad(-1)};
+  a.scenes = R"([{"nodes":[0,1]}])";
+  a.extra = R"("cameras":[{"type":"perspective","perspective":{"yfov":0.5,"znear":0.5}}],)";
+  for (const char* translation : {"1e30", "1e100"}) {
+    a.nodes = std::string(R"([{"mesh":0},{"camera":0,"translation":[0,0,)") + translation + "]}]";
+    const fs::path far = gltf_asset::write_gltf(dir(), std::string("far_camera_") + translation, a);
+    const std::string e = error_of([&] { load_scene(far); });
+    EXPECT_TRUE(contains(e, far.string() + ": camera 0: camera.eye")) << e;
+  }
+  a.nodes = R"([{"mesh":0},{"camera":0,"matrix":[1,0,0,0, 0,0,-1,0, 0,0,1,0, 0,0,3,1]}])";
+  const fs::path along = gltf_asset::write_gltf(dir(), "up_along_view", a);
+  const std::string e = error_of([&] { load_scene(along); });
+  EXPECT_TRUE(contains(e, along.string() + ": camera 0: camera.up")) << e;
+  EXPECT_TRUE(contains(e, "parallel to the view direction")) << e;
+  // No camera, and vertices 3e38 out (every one finite): refused, not framed by infinities.
+  const fs::path huge = dir() / "huge.obj";
+  std::ofstream(huge) << "v -3e38 0 0\nv 3e38 0 0\nv 0 3e38 0\nf 1 2 3\n";
+  const std::string h = error_of([&] { load_scene(huge); });
+  EXPECT_TRUE(contains(h, huge.string() + ": its vertices reach")) << h;
+  EXPECT_TRUE(contains(h, "Glass frames a model only within 1e+18")) << h;
+  // 1e17 out still frames.
+  const fs::path big = dir() / "big.obj";
+  std::ofstream(big) << "v -1e17 0 0\nv 1e17 0 0\nv 0 1e17 0\nf 1 2 3\n";
+  EXPECT_NO_THROW(check_camera(load_scene(big).camera));
 }
 
 // ---- the gallery: real assets from a Debian package, as their authors made them ----

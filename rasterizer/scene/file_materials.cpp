@@ -10,6 +10,7 @@
 
 #include "../error.hpp"
 #include "scene_file.hpp"
+#include "settings.hpp"
 
 namespace glass {
 namespace {
@@ -227,11 +228,22 @@ Bounds bounds_of(const Meshes& meshes, MeshOf&& mesh_of) {
   for (const auto& m : meshes)
     for (const MeshVertex& v : mesh_of(m).vertices) lo = glm::min(lo, v.position), hi = glm::max(hi, v.position);
   Bounds b;
-  b.centre = (lo + hi) * 0.5f;
+  b.centre = lo * 0.5f + hi * 0.5f;  // halves first: lo + hi overflows for vertices beyond ±1.7e38
   for (const auto& m : meshes)
     for (const MeshVertex& v : mesh_of(m).vertices) b.radius = std::max(b.radius, glm::length(v.position - b.centre));
   b.radius = std::max(b.radius, 1e-6f);
   return b;
+}
+
+// A model is framed only if its every vertex lies within the coordinates a camera may have
+// (settings.hpp's kMaxCoordinate): beyond that the eye's distance and the far plane overflow.
+void check_framable(const Bounds& b, const std::filesystem::path& path) {
+  const bool finite = std::isfinite(b.centre.x) && std::isfinite(b.centre.y) && std::isfinite(b.centre.z) &&
+                      std::isfinite(b.radius);
+  if (!finite || glm::length(b.centre) + b.radius > kMaxCoordinate)
+    throw Error(path.string() + ": its vertices reach " + number_text(glm::length(b.centre) + b.radius) +
+                " from the origin; Glass frames a model only within " + number_text(kMaxCoordinate) +
+                " (scale it down, or place a camera in a scene file)");
 }
 
 std::string camera_list(const std::vector<GltfCamera>& cameras) {
@@ -260,6 +272,7 @@ Scene model_scene(const std::filesystem::path& path, const ModelSceneOptions& op
     const std::vector<FileMesh> meshes = load_mesh_file(path, false, warnings);
     bounds = bounds_of(meshes, [](const FileMesh& f) -> const Mesh& { return *f.mesh; });
   }
+  if (cameras.empty()) check_framable(bounds, path);
   if (options.camera && (*options.camera < 0 || std::size_t(*options.camera) >= cameras.size()))
     throw Error(path.string() + ": camera " + std::to_string(*options.camera) + " does not exist: the scene places " +
                 std::to_string(cameras.size()) + " camera" + (cameras.size() == 1 ? "" : "s") +
@@ -301,6 +314,10 @@ Scene model_scene(const std::filesystem::path& path, const ModelSceneOptions& op
     s.camera.near = std::max(distance - radius * 1.5f, distance * 1e-3f);
     s.camera.far = distance + radius * 1.5f;
   }
+  // The file's camera is within glTF's ranges (gltf.cpp), but a node far out or a squashing
+  // transform can still leave it one Glass cannot draw with: refused here, naming the camera.
+  check_camera(s.camera, path.string() + (cameras.empty() ? ": the camera framing the model"
+                                                          : ": camera " + std::to_string(options.camera.value_or(0))));
   // From over the camera's left shoulder: up and to the left of the eye, towards the centre.
   const vec3 forward = glm::normalize(s.camera.target - s.camera.eye);
   const vec3 up = glm::normalize(s.camera.up);
