@@ -47,41 +47,46 @@ struct PbrMaps {
 };
 
 // texture_grad at uv through the texture's transform: the uv and its derivatives mapped alike.
+// One texture_grad call, not one a branch: in lanes each call site is a copy of the gather.
 template <class V2>
 inline Vec4<lane_t<V2>> sample_transformed(const Sampler2D& s, const UvTransform& t, V2 uv, V2 duv_dx, V2 duv_dy,
                                            mask_t<V2> active = mask_t<V2>(true)) {
-  if (t.identity()) return texture_grad(s, uv, duv_dx, duv_dy, active);
-  return texture_grad(s, t.apply(uv), t.apply_to_derivative(duv_dx), t.apply_to_derivative(duv_dy), active);
+  const bool identity = t.identity();
+  return texture_grad(s, identity ? uv : t.apply(uv), identity ? duv_dx : t.apply_to_derivative(duv_dx),
+                      identity ? duv_dy : t.apply_to_derivative(duv_dy), active);
 }
 
 // The material at a fragment: the factors times the texels. `alpha` receives opacity × the base
-// colour texel's alpha. F is float (one fragment) or WFloat (8 lanes).
+// colour texel's alpha. F is float (one fragment) or WFloat (8 lanes). The four textures are
+// read in this order by one loop, so that in lanes the read is one copy of the gather in the
+// code, not four (they made a pbr variant's file take minutes to compile).
 template <class F>
 inline PbrMaterialOf<F> pbr_material_at(const PbrMaterial& factors, float opacity, const PbrMaps& maps, Vec2<F> uv,
                                         Vec2<F> duv_dx, Vec2<F> duv_dy, F& alpha, Mask<F> active = Mask<F>(true)) {
   PbrMaterialOf<F> m = material_lanes<F>(factors);
   alpha = F(opacity);
-  if (maps.base_color.texture) {
-    const Vec4<F> t = sample_transformed(maps.base_color, maps.base_color_uv, uv, duv_dx, duv_dy, active);
-    trace("base_color", t);
-    m.base_color *= xyz(t);
-    alpha *= t.w;
-  }
-  if (maps.metallic_roughness.texture) {
-    const Vec4<F> t =
-        sample_transformed(maps.metallic_roughness, maps.metallic_roughness_uv, uv, duv_dx, duv_dy, active);
-    trace("metallic_roughness", t);
-    m.roughness *= t.y, m.metallic *= t.z;  // G, B
-  }
-  if (maps.occlusion.texture) {
-    const Vec4<F> t = sample_transformed(maps.occlusion, maps.occlusion_uv, uv, duv_dx, duv_dy, active);
-    trace("occlusion", t);
-    m.occlusion = 1.0f + maps.occlusion_strength * (t.x - 1.0f);  // R
-  }
-  if (maps.emissive.texture) {
-    const Vec4<F> t = sample_transformed(maps.emissive, maps.emissive_uv, uv, duv_dx, duv_dy, active);
-    trace("emissive", t);
-    m.emissive *= xyz(t);
+  const struct {
+    const Sampler2D& sampler;
+    const UvTransform& transform;
+    const char* name;
+  } textures[] = {{maps.base_color, maps.base_color_uv, "base_color"},
+                  {maps.metallic_roughness, maps.metallic_roughness_uv, "metallic_roughness"},
+                  {maps.occlusion, maps.occlusion_uv, "occlusion"},
+                  {maps.emissive, maps.emissive_uv, "emissive"}};
+  for (int k = 0; k < 4; ++k) {
+    if (!textures[k].sampler.texture) continue;
+    const Vec4<F> t = sample_transformed(textures[k].sampler, textures[k].transform, uv, duv_dx, duv_dy, active);
+    trace(textures[k].name, t);
+    if (k == 0) {
+      m.base_color *= xyz(t);
+      alpha *= t.w;
+    } else if (k == 1) {
+      m.roughness *= t.y, m.metallic *= t.z;  // G, B
+    } else if (k == 2) {
+      m.occlusion = 1.0f + maps.occlusion_strength * (t.x - 1.0f);  // R
+    } else {
+      m.emissive *= xyz(t);
+    }
   }
   return m;
 }
