@@ -22,6 +22,7 @@
 #include <image.hpp>
 
 #include "test_util.hpp"
+#include "../tools/glass/view_state.hpp"  // kPanelWidth: the window is the image and the panel beside it
 
 extern char** environ;
 
@@ -560,6 +561,35 @@ TEST(GlassView, ScriptedWindowMatchesGlassRenderBitForBit) {
   EXPECT_EQ(moved, png_values(dir / "moved_render.png")) << "the printed command gives the screenshot's bits";
   EXPECT_NE(moved, png_values(dir / "home.png")) << "the camera and the view moved";
   EXPECT_EQ(png_values(dir / "window.png"), moved) << "the window shows the screenshot's bytes";
+}
+
+// The Keys tab (key h) in the real window: what each key does wraps within the panel, beside
+// the keys. A table fitted to its content once gave that column no width, so each description
+// ran down the panel one character a line: the text then never reached the panel's right half,
+// and ran off its bottom.
+TEST(GlassView, TheKeysTabWrapsEachDescriptionAcrossThePanel) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (Debian's xvfb; scripts/setup.sh installs it)";
+  const fs::path dir = out_dir() / "view_keys";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "script.txt") << "key h\ngrab_window keys.png\nquit\n";
+  const int image_w = 160, h = 600;
+  const Outcome r = run_program("xvfb-run", {"-a", GLASS_CLI, "view", minimal_scene(), "--size",
+                                             std::to_string(image_w) + "x" + std::to_string(h), "--script", "script.txt"},
+                                "view_keys", dir);
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_TRUE(contains(r.out, "glass view: the mouse and the keys")) << r.out;  // h prints them too
+  glass::Image window;
+  ASSERT_TRUE(png_of_size(dir / "keys.png", image_w + glass_cli::kPanelWidth, h, &window));
+  // ImGui's text is white (its dark style), the panel's background dark grey.
+  int rightmost = -1, lowest = -1;
+  for (int y = 0; y < h; ++y)
+    for (int x = image_w; x < image_w + glass_cli::kPanelWidth; ++x) {
+      const glass::vec4 p = window.at(x, y);
+      if (p.r > 0.9f && p.g > 0.9f && p.b > 0.9f) rightmost = std::max(rightmost, x - image_w), lowest = std::max(lowest, y);
+    }
+  EXPECT_GT(rightmost, glass_cli::kPanelWidth * 3 / 4) << "no text in the panel's right quarter: the descriptions do not wrap across it";
+  EXPECT_LT(lowest, h - 40) << "the keys' text runs to the panel's bottom (it ends about 100 pixels above it)";
 }
 
 // The overlay's numbers (the script's `stats`: what the Frame and Statistics tabs show) after each

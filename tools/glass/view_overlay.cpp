@@ -180,7 +180,11 @@ OverlayAction pixel_tab(const ViewState& s) {
 }
 
 void keys_tab() {
-  if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
+  // The keys as wide as the longest; what they do takes the rest of the panel and wraps there.
+  // (A table fitted to its content gave the wrapped column no width: one character a line.)
+  if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg)) {
+    ImGui::TableSetupColumn("keys", ImGuiTableColumnFlags_WidthFixed);
+    ImGui::TableSetupColumn("what", ImGuiTableColumnFlags_WidthStretch);
     for (const KeyHelp& k : kKeyHelp) {
       ImGui::TableNextRow();
       ImGui::TableSetColumnIndex(0);
