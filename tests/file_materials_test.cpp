@@ -553,6 +553,19 @@ TEST(FileMaterials, AnObjFilesMtlMaterialIsItsBlinnPhongMaterial) {
   EXPECT_EQ(render(mapped).variants[0], "normal_mapped");
 }
 
+// An OBJ's vertex colours (`v x y z r g b`) multiply its MTL diffuse as glTF's COLOR_0 multiplies
+// the base colour: the phong variant with the colour varying, chosen only for the coloured file.
+TEST(FileMaterials, AnObjFilesVertexColoursMultiplyItsDiffuse) {
+  const fs::path obj = dir() / "coloured.obj";
+  std::ofstream(dir() / "coloured.mtl") << "newmtl coloured\nKd 1 0.5 1\n";
+  std::ofstream(obj) << "mtllib coloured.mtl\nv -1 -1 0 1 1 0\nv 1 -1 0 1 1 0\nv 1 1 0 1 1 0\nv -1 1 0 1 1 0\nvn 0 0 1\n"
+                        "usemtl coloured\nf 1//1 2//1 3//1 4//1\n";
+  const RenderResult r = render(file_scene(obj));  // lit by ambient 1 alone: diffuse × colour
+  EXPECT_EQ(r.variants[0], "phong+vertex_color");
+  EXPECT_EQ(r.image.at(16, 16), vec4(1, 0.5f, 0, 1));  // (1, 0.5, 1) × (1, 1, 0)
+  EXPECT_EQ(render(file_scene(write_obj("uncoloured", "newmtl uncoloured\nKd 1 0.5 1\n"))).variants[0], "phong");
+}
+
 TEST(FileMaterials, AMissingTextureOfAFilesMaterialNamesTheFileTheMaterialAndTheKey) {
   const fs::path obj = write_obj("lost", "newmtl lost\nKd 1 1 1\nmap_Kd no_such_texture.png\n");
   const std::string e = error_of([&] { render(file_scene(obj)); });

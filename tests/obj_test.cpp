@@ -279,6 +279,32 @@ TEST(ObjErrors, NumbersTinyobjloaderReadsAsInfinityAreRefusedAtTheirLine) {
   }
 }
 
+// `v x y z r g b`: each vertex's colour (MeshVertex::color, alpha 1); a position without one is
+// white, and a file without any has every vertex white (so render() draws it as before).
+TEST(Obj, VertexColoursAreReadAndAPositionWithoutOneIsWhite) {
+  const glass::ObjModel m = glass::load_obj(write("colours.obj", "v 0 0 0 1 0 0\nv 1 0 0 0 0.5 0\nv 0 1 0\nf 1 2 3\n"));
+  ASSERT_EQ(m.meshes.size(), 1u);
+  const std::vector<glass::MeshVertex>& v = m.meshes[0].mesh.vertices;
+  ASSERT_EQ(v.size(), 3u);
+  EXPECT_EQ(v[0].color, glass::vec4(1, 0, 0, 1));
+  EXPECT_EQ(v[1].color, glass::vec4(0, 0.5f, 0, 1));
+  EXPECT_EQ(v[2].color, glass::vec4(1));
+  const glass::ObjModel plain = glass::load_obj(write("no_colours.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"));
+  for (const glass::MeshVertex& w : plain.meshes[0].mesh.vertices) EXPECT_EQ(w.color, glass::vec4(1));
+}
+
+TEST(ObjErrors, ANegativeOrInfiniteVertexColourIsRefusedAtItsLine) {
+  const fs::path negative = write("negative_colour.obj", "v 0 0 0\nv 1 0 0 0.5 -0.25 0\nv 0 1 0\nf 1 2 3\n");
+  EXPECT_NE(error_of(negative).find(negative.string() + ":2: vertex colour component 1 is -0.25 (a colour is finite and at least 0)"),
+            std::string::npos)
+      << error_of(negative);
+  const std::string one = "1" + std::string(400, '0') + "e-400";  // infinity to tinyobjloader's parser
+  const fs::path infinite = write("infinite_colour.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0 " + one + " 0 0\nf 1 2 3\n");
+  EXPECT_NE(error_of(infinite).find(infinite.string() + ":3: tinyobjloader reads vertex colour (inf, 0, 0): not finite"),
+            std::string::npos)
+      << error_of(infinite);
+}
+
 TEST(ObjErrors, AFileWithoutFacesIsAnError) {
   // Decided: Glass draws triangles, and an OBJ with none is almost always truncated or wrong.
   const fs::path empty = write("empty.obj", "");

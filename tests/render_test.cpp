@@ -201,7 +201,7 @@ TEST(Render, AVertexColoursAlphaDecidesAPbrMaskAndOtherModelsWarn) {
   const RenderResult r = render(flat);
   EXPECT_TRUE(same_pixels(r.image, plain));  // not drawn under flat
   ASSERT_EQ(r.warnings.size(), 1u);
-  EXPECT_THAT(r.warnings[0], ::testing::HasSubstr("objects[0] ('ball'): its vertex colours (COLOR_0) are not drawn under shading flat"));
+  EXPECT_THAT(r.warnings[0], ::testing::HasSubstr("objects[0] ('ball'): its vertex colours (glTF's COLOR_0, OBJ's v x y z r g b) are not drawn under shading flat"));
 }
 
 TEST(Render, AMeshFileIsKnownByItsExtensionInAnyCase) {

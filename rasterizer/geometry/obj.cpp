@@ -267,6 +267,17 @@ void check_parsed_values(const tinyobj::attrib_t& a, const Path& path) {
   check(a.vertices, 3, "v", "position");
   check(a.texcoords, 2, "vt", "texture coordinate");
   check(a.normals, 3, "vn", "normal");
+  // The colours of `v x y z r g b` (tinyobjloader gives every other position white): as glTF's
+  // COLOR_0, a colour is finite and at least 0.
+  check(a.colors, 3, "v", "vertex colour");
+  for (std::size_t i = 0; i < a.colors.size(); ++i)
+    if (a.colors[i] < 0) {
+      char number[32];
+      std::snprintf(number, sizeof number, "%.9g", double(a.colors[i]));
+      const int line = line_of(path, "v", i / 3);
+      throw Error(path.string() + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": vertex colour component " +
+                  std::to_string(i % 3) + " is " + number + " (a colour is finite and at least 0)");
+    }
 }
 
 void add_warnings(std::vector<std::string>& out, const std::string& text, const Path& path) {
@@ -283,7 +294,7 @@ ObjModel load_obj(const std::filesystem::path& path) {
 
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
-  config.vertex_color = false;
+  config.vertex_color = true;  // `v x y z r g b`; a position without a colour is white
   config.mtl_search_path = path.parent_path().empty() ? "." : path.parent_path().string();
   tinyobj::ObjReader reader;
   if (!reader.ParseFromFile(path.string(), config) || !reader.Valid())
@@ -378,6 +389,8 @@ ObjModel load_obj(const std::filesystem::path& path) {
           else
             v.normal = computed[c.v];
           if (c.vt >= 0) v.uv = vec2(a.texcoords[2 * c.vt], a.texcoords[2 * c.vt + 1]);
+          if (a.colors.size() == a.vertices.size())
+            v.color = vec4(a.colors[3 * c.v], a.colors[3 * c.v + 1], a.colors[3 * c.v + 2], 1.0f);
           part.mesh.vertices.push_back(v);
         }
         part.has_uvs &= c.vt >= 0;

@@ -304,7 +304,7 @@ std::unique_ptr<RenderJob> begin_render(const Scene& scene, const RenderOptions&
       o.vertex_colors = std::any_of(o.meshes.begin(), o.meshes.end(), [](const auto& mesh) { return has_vertex_colors(*mesh); });
       if (o.vertex_colors && !has_vertex_color_variants(m.shading))
         job->warnings.push_back(where(scene, i) + (part.owned ? " (" + object.name + ")" : std::string()) +
-                                ": its vertex colours (COLOR_0) are not drawn under shading " +
+                                ": its vertex colours (glTF's COLOR_0, OBJ's v x y z r g b) are not drawn under shading " +
                                 shading_model_name(m.shading) + " (unlit, phong and pbr draw them)");
       if (a.base_color) o.base_color = Sampler2D{a.base_color.get(), m.base_color->sampler};
       if (a.normal_map) o.normal_map = Sampler2D{a.normal_map.get(), a.normal_sampler};
